@@ -13,3 +13,21 @@ bird:
 rain: {start: [0.2, 0.4, 0.6, 0.8, 1.0], stop: [0.2, 0.4, 0.6, 0.8, 1.0]}
 preferences: garden.pdfa.yaml
 sim: {cell_size: 1.0, step_seconds: 1.0, physics_hz: 30}
+expect:
+  model:
+    mdp_states: 10460
+    mdp_transitions: 779396
+    product_states: 36649
+    product_transitions: 2635596
+  policies:
+    - weights: [1, 1, 1, 1]
+      value: {p1: 0.004982094913727885, p2: 0.8274777854607863, p3: 0.11865948448176525, p4: 1.0000000000000002}
+      outcomes: {p1: 0.004982094913727885, p2: 0.8224956905470584, p3: 0.11367738956803736, p4: 0.0588448249711765}
+  front:
+    epsilon: 1e-3
+    vertices: 14
+  validation:
+    - engine: physics
+      seed: 1
+      rollouts: 2000
+      verdict: PASS

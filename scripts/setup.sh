@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libbox2d-dev libopencv-dev libcli11-dev catch2 libyaml-cpp-dev nlohmann-json3-dev
-          libtbb-dev libopenmpi-dev openmpi-bin libglpk-dev libbenchmark-dev)
+          libtbb-dev libopenmpi-dev openmpi-bin libglpk-dev libbenchmark-dev
+          clang libclang-rt-14-dev)  # clang and its libFuzzer runtime: the fuzz stage of scripts/test.sh
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,8 +5,29 @@ add_subdirectory(sim)
 add_subdirectory(eval)
 add_subdirectory(render)
 add_subdirectory(plot)
+add_subdirectory(mpi)
+add_subdirectory(cli)
 
-# Bad input through the CLI: exit code 2, a message naming the problem, no partial output.
-add_test(NAME "cli: exit codes" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/exit_codes.sh $<TARGET_FILE:poplar>
-                                        ${PROJECT_SOURCE_DIR})
-set_tests_properties("cli: exit codes" PROPERTIES TIMEOUT 300 LABELS cli)
+# The scenario regression suite (docs/regression.md): every scenario of scenarios/ against its `expect:` section,
+# with JUnit XML and JSON in the build folder for CI dashboards. About 20 s on 2 idle cores; the timeout is generous
+# for a loaded machine.
+add_test(NAME "regress: scenarios/"
+         COMMAND poplar -q regress ${PROJECT_SOURCE_DIR}/scenarios --junit ${CMAKE_BINARY_DIR}/regress/junit.xml
+                 --json ${CMAKE_BINARY_DIR}/regress/regress.json)
+# Through the CLI: a copy of the tiny garden with a changed expected number exits with 1 and names the check; one
+# with a bad verdict exits with 2 and names file, line and key.
+set(POPLAR_REGRESS_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/regress-perturbed)
+add_test(NAME "regress: a perturbed copy fails with exit code 1"
+         COMMAND sh -c [=[mkdir -p "$2" && cp "$3/garden.pdfa.yaml" "$2/" &&
+                          sed 's/p3: 0.75/p3: 0.7/' "$3/garden-tiny.yaml" > "$2/changed.yaml" &&
+                          { "$1" -q regress "$2/changed.yaml" > "$2/changed.txt"; test $? -eq 1; } &&
+                          grep -E 'changed.yaml:[0-9]+: expect.policies\[0\].outcomes: p3 expected 0.7, got 0.75' "$2/changed.txt"]=]
+                 sh $<TARGET_FILE:poplar> ${POPLAR_REGRESS_SCRATCH}-1 ${PROJECT_SOURCE_DIR}/scenarios)
+add_test(NAME "regress: a bad expectation fails with exit code 2"
+         COMMAND sh -c [=[mkdir -p "$2" && cp "$3/garden.pdfa.yaml" "$2/" &&
+                          sed 's/verdict: PASS/verdict: MAYBE/' "$3/garden-tiny.yaml" > "$2/bad.yaml" &&
+                          { "$1" -q regress "$2/bad.yaml" 2> "$2/bad.txt"; test $? -eq 2; } &&
+                          grep -E 'bad.yaml:[0-9]+: expect.validation\[0\].verdict: expected PASS or FAIL' "$2/bad.txt"]=]
+                 sh $<TARGET_FILE:poplar> ${POPLAR_REGRESS_SCRATCH}-2 ${PROJECT_SOURCE_DIR}/scenarios)
+set_tests_properties("regress: scenarios/" "regress: a perturbed copy fails with exit code 1"
+                     "regress: a bad expectation fails with exit code 2" PROPERTIES TIMEOUT 900 LABELS regress)

@@ -15,8 +15,9 @@ void validate(const SparseModel& m, const std::vector<std::string>& props, const
     auto name = [&](StateId s) { return s < names.size() ? "'" + names[s] + "'" : std::to_string(s); };
     if (props.size() > kMaxPropositions)
         throw ModelError("the MDP has " + std::to_string(props.size()) + " propositions; at most 64 are supported");
-    if (labels.size() != n) throw ModelError("the MDP has " + std::to_string(n) + " states but " +
-                                             std::to_string(labels.size()) + " labels");
+    if (labels.size() != n)
+        throw ModelError("the MDP has " + std::to_string(n) + " states but " + std::to_string(labels.size()) +
+                         " labels");
     if (!names.empty() && names.size() != n) throw ModelError("state names do not match the number of states");
     if (terminal >= n) throw ModelError("the termination state is out of range");
     const Label allowed = props.size() == 64 ? ~Label{0} : (Label{1} << props.size()) - 1;
@@ -27,7 +28,8 @@ void validate(const SparseModel& m, const std::vector<std::string>& props, const
             if (labels[s] != 0) throw ModelError("the termination state " + name(s) + " must have label epsilon");
             continue;
         }
-        if (m.numChoices(s) == 0) throw ModelError("state " + name(s) + " has no action (only the termination state may)");
+        if (m.numChoices(s) == 0)
+            throw ModelError("state " + name(s) + " has no action (only the termination state may)");
         for (RowId r = m.rowBegin(s); r < m.rowEnd(s); ++r) {
             double sum = 0;
             for (double p : m.probabilities(r)) {

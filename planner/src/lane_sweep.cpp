@@ -11,8 +11,9 @@ namespace poplar::planner::detail {
 namespace {
 
 template <std::size_t K>
-LaneSweepResult run(const Product& p, const std::vector<StateId>& order, const std::vector<std::vector<double>>& rewards,
-                    const std::vector<LaneMask>* allowed, std::vector<LaneMask>* optimal, double tol, bool outcomes) {
+LaneSweepResult run(const Product& p, const std::vector<StateId>& order,
+                    const std::vector<std::vector<double>>& rewards, const std::vector<LaneMask>* allowed,
+                    std::vector<LaneMask>* optimal, double tol, bool outcomes) {
     const SparseModel& m = p.model;
     const std::size_t n = m.numStates();
     const std::size_t nc = p.numClasses;

@@ -95,7 +95,7 @@ struct Corner {
 /// The optimistic linear support state over d free objectives. New corners are found along the edges of the
 /// corners a new point cuts off (d-1 of a cut corner's active constraints plus the new point's hyperplane).
 class LinearSupport {
-public:
+  public:
     LinearSupport(std::size_t d, const std::vector<double>& first) : d_(d) {
         points_.push_back(first);
         for (std::size_t j = 0; j < d; ++j) {
@@ -132,7 +132,7 @@ public:
         for (const auto& c : cut) subsets(c.active, pick, 0, 0, id);
     }
 
-private:
+  private:
     static constexpr double kTight = 1e-11;
 
     void subsets(const std::vector<std::size_t>& active, std::vector<std::size_t>& pick, std::size_t pos,
@@ -236,14 +236,14 @@ namespace {
 /// Solved weights (over the free objectives) and the free value found there, keyed by the weight rounded to a
 /// 1e-11 grid so that corners met again are not solved twice.
 class SolveCache {
-public:
+  public:
     const std::vector<double>* find(const std::vector<double>& w) const {
         auto it = map_.find(key(w));
         return it == map_.end() ? nullptr : &it->second;
     }
     void insert(const std::vector<double>& w, std::vector<double> value) { map_.emplace(key(w), std::move(value)); }
 
-private:
+  private:
     static std::vector<long long> key(const std::vector<double>& w) {
         std::vector<long long> k;
         for (double x : w) k.push_back(std::llround(x * 1e11));
@@ -351,8 +351,8 @@ Mixture mixtureFor(const Front& front, const std::vector<double>& target) {
     for (std::size_t k = 0; k < front.constantObjectives.size(); ++k)
         if (target[front.constantObjectives[k]] > front.constantValues[k] + 1e-9)
             throw InputError("the target asks " + std::to_string(target[front.constantObjectives[k]]) +
-                             " of objective " + std::to_string(front.constantObjectives[k] + 1) +
-                             ", which is always " + std::to_string(front.constantValues[k]));
+                             " of objective " + std::to_string(front.constantObjectives[k] + 1) + ", which is always " +
+                             std::to_string(front.constantValues[k]));
     const std::size_t m = front.vertices.size();
     Lp lp;
     glp_add_cols(lp.p, int(m));

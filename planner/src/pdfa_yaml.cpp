@@ -1,5 +1,6 @@
 #include "poplar/planner/pdfa_yaml.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -16,6 +17,13 @@ namespace poplar::planner {
 namespace {
 
 using NameIndex = std::unordered_map<std::string, std::uint32_t>;
+
+// Bounds on the enumeration that validates a PDFA (every state's guards on all 2^|AP| labels), so that a file
+// cannot make the loader run for minutes or allocate gigabytes: the transition table has |Q| * 2^|AP| entries,
+// and the check evaluates every guard node once per label. At these bounds the check takes about 0.1 s in a
+// Release build (and a few seconds under the sanitizers and fuzzing instrumentation).
+constexpr std::uint64_t kMaxTableEntries = std::uint64_t{1} << 24;
+constexpr std::uint64_t kMaxGuardEvaluations = std::uint64_t{1} << 26;
 
 int lineOf(const YAML::Node& node) { return node.Mark().line + 1; }
 
@@ -45,6 +53,9 @@ class PdfaReader {
         YAML::Node root;
         try {
             root = YAML::Load(text);
+        } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is just "bad file"
+            throw InputError(SourceLocation{spec_.source, e.mark.line + 1, ""},
+                             "YAML nested too deeply (" + std::to_string(e.depth()) + " levels)");
         } catch (const YAML::Exception& e) {
             const bool onGuard = lineText(text, e.mark.line).find("guard") != std::string::npos;
             throw InputError(
@@ -67,6 +78,7 @@ class PdfaReader {
         spec_.initial = lookup(states, fields.at("initial"), "initial", "state");
         readTransitions(fields.at("transitions"), states);
         if (auto it = fields.find("better"); it != fields.end()) readBetter(it->second, indexOf(spec_.classNames));
+        checkEnumerationSize(fields.at("propositions"));
         return Pdfa(std::move(spec_));
     }
 
@@ -186,6 +198,26 @@ class PdfaReader {
                                       lookup(classes, pair[1], "better", "class"));
             spec_.betterLines.push_back(lineOf(pair));
         }
+    }
+
+    /// The validation's cost stays within kMaxTableEntries and kMaxGuardEvaluations (a LimitError otherwise).
+    void checkEnumerationSize(const YAML::Node& propositions) const {
+        const unsigned bits = static_cast<unsigned>(spec_.propositions.size());  // at most 20: checkNames
+        const std::uint64_t labels = std::uint64_t{1} << bits;
+        const std::uint64_t entries = spec_.states.size() * labels;
+        std::uint64_t nodes = 0;
+        for (const PdfaTransition& t : spec_.transitions) nodes += t.guard.size();
+        const SourceLocation at{spec_.source, lineOf(propositions), "propositions"};
+        const std::string what = std::to_string(bits) + " propositions (" + std::to_string(labels) + " labels)";
+        if (entries > kMaxTableEntries)
+            throw LimitError(at, what + " and " + std::to_string(spec_.states.size()) + " states make a table of " +
+                                     std::to_string(entries) + " entries; at most " + std::to_string(kMaxTableEntries) +
+                                     " are supported (use fewer propositions)");
+        if (nodes * labels > kMaxGuardEvaluations)
+            throw LimitError(at, what + " and guards of " + std::to_string(nodes) +
+                                     " operators and operands in all take " + std::to_string(nodes * labels) +
+                                     " evaluations to check; at most " + std::to_string(kMaxGuardEvaluations) +
+                                     " are supported (use fewer propositions or shorter guards)");
     }
 
     PdfaSpec spec_;

@@ -1,7 +1,7 @@
 #include "poplar/planner/plan.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -22,8 +22,13 @@ nlohmann::json outcomesJson(const std::vector<double>& outcomes, const Pdfa& pdf
 }
 
 nlohmann::json policyJson(const WeightedResult& r, const Pdfa& pdfa, const std::string& source, std::size_t index) {
-    return {{"source", source}, {"index", index},          {"weights", r.weights}, {"value", r.value},
-            {"outcomes", outcomesJson(r.outcomes, pdfa)}, {"exact", r.exact}, {"gap", r.gap}};
+    return {{"source", source},
+            {"index", index},
+            {"weights", r.weights},
+            {"value", r.value},
+            {"outcomes", outcomesJson(r.outcomes, pdfa)},
+            {"exact", r.exact},
+            {"gap", r.gap}};
 }
 
 }  // namespace
@@ -98,10 +103,8 @@ nlohmann::json planToJson(const Plan& plan, const Pdfa& pdfa, const PlanRequest&
     j["mixtures"] = nlohmann::json::array();
     for (std::size_t k = 0; k < plan.mixtures.size(); ++k) {
         const Mixture& m = plan.mixtures[k];
-        j["mixtures"].push_back({{"target", request.targets[k]},
-                                 {"vertices", m.vertex},
-                                 {"weights", m.weight},
-                                 {"value", m.value}});
+        j["mixtures"].push_back(
+            {{"target", request.targets[k]}, {"vertices", m.vertex}, {"weights", m.weight}, {"value", m.value}});
     }
     j["timings_seconds"] = {{"mdp", plan.timings.mdp},
                             {"product", plan.timings.product},
@@ -125,8 +128,9 @@ RandomSummary summariseRandom(const std::vector<WeightedResult>& results) {
     return {values.size(), dominatedPairs(values).size()};
 }
 
-std::vector<double> parseWeights(const std::string& text, std::size_t count, const std::string& flag) {
-    std::vector<double> w;
+std::vector<double> parseNumberList(const std::string& text, std::size_t count, const std::string& flag,
+                                    const std::string& noun) {
+    std::vector<double> numbers;
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ',')) {
@@ -140,14 +144,25 @@ std::vector<double> parseWeights(const std::string& text, std::size_t count, con
         while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
         if (item.empty() || used != item.size() || !std::isfinite(x))
             throw InputError(flag + ": '" + item + "' in '" + text + "' is not a number");
-        if (x < 0) throw InputError(flag + ": weight " + item + " is negative");
-        w.push_back(x);
+        numbers.push_back(x);
     }
-    if (w.size() != count)
-        throw InputError(flag + ": '" + text + "' has " + std::to_string(w.size()) + " weights but there are " +
-                         std::to_string(count) + " objectives");
+    if (numbers.size() != count)
+        throw InputError(flag + ": '" + text + "' has " + std::to_string(numbers.size()) + " " + noun +
+                         " but there are " + std::to_string(count) + " objectives");
+    return numbers;
+}
+
+std::vector<double> parseWeights(const std::string& text, std::size_t count, const std::string& flag) {
+    std::vector<double> w = parseNumberList(text, count, flag, "weights");
     double sum = 0;
-    for (double x : w) sum += x;
+    for (double x : w) {
+        if (x < 0) {
+            std::ostringstream shown;
+            shown << x;
+            throw InputError(flag + ": weight " + shown.str() + " is negative");
+        }
+        sum += x;
+    }
     if (!(sum > 0)) throw InputError(flag + ": the weights '" + text + "' do not sum to a positive number");
     for (double& x : w) x /= sum;
     return w;

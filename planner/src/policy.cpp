@@ -110,8 +110,10 @@ void factorise(const Product& product, const Policy& policy, bool transpose, Lin
                 const auto j = sys.unknown[succ[k]];
                 if (j < 0) continue;
                 const double v = -policy.probability(s, r) * prob[k];
-                if (transpose) t.emplace_back(j, i, v);
-                else t.emplace_back(i, j, v);
+                if (transpose)
+                    t.emplace_back(j, i, v);
+                else
+                    t.emplace_back(i, j, v);
             }
         }
     }

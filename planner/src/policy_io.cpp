@@ -24,6 +24,17 @@ constexpr int kVersion = 1;
 /// JSON text of a value; invalid UTF-8 in names is replaced rather than fatal.
 std::string dump(const OrderedJson& j) { return j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace); }
 
+/// A value for a message: scalars as JSON text (long ones cut short), containers by their kind only (dumping them
+/// would recurse as deep as they nest).
+std::string shown(const Json& v) {
+    if (v.is_array()) return "an array";
+    if (v.is_object()) return "an object";
+    constexpr std::size_t kMaxShown = 40;
+    std::string text = v.dump(-1, ' ', false, Json::error_handler_t::replace);
+    if (text.size() > kMaxShown) text = text.substr(0, kMaxShown) + "...";
+    return text;
+}
+
 /// The rows of state s with positive probability.
 std::vector<RowId> chosenRows(const SparseModel& model, const Policy& policy, StateId s) {
     std::vector<RowId> rows;
@@ -51,7 +62,7 @@ class PolicyReader {
         Json doc;
         try {
             doc = Json::parse(text.begin(), text.end());
-        } catch (const Json::parse_error& e) {
+        } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number such as 1e400
             fail("", std::string("invalid JSON: ") + e.what());
         }
         if (!doc.is_object()) fail("", "the policy must be a JSON object");
@@ -96,12 +107,12 @@ class PolicyReader {
 
     std::uint64_t unsignedInt(const Json& obj, const char* field, const std::string& at) const {
         const Json& v = member(obj, field, at);
-        if (!v.is_number_unsigned()) fail(join(at, field), "expected a non-negative integer, got " + v.dump());
+        if (!v.is_number_unsigned()) fail(join(at, field), "expected a non-negative integer, got " + shown(v));
         return v.get<std::uint64_t>();
     }
     std::string stringField(const Json& obj, const char* field, const std::string& at) const {
         const Json& v = member(obj, field, at);
-        if (!v.is_string()) fail(join(at, field), "expected a string, got " + v.dump());
+        if (!v.is_string()) fail(join(at, field), "expected a string, got " + shown(v));
         return v.get<std::string>();
     }
 
@@ -133,10 +144,10 @@ class PolicyReader {
             if (!c.is_object()) fail(here, "expected an object");
             const RowId r = row(c, s, here);
             const Json& p = member(c, "probability", here);
-            if (!p.is_number()) fail(here + ".probability", "expected a number, got " + p.dump());
+            if (!p.is_number()) fail(here + ".probability", "expected a number, got " + shown(p));
             const double prob = p.get<double>();
             if (!(prob >= 0.0 && prob <= 1.0))
-                fail(here + ".probability", "probability " + p.dump() + " is not in [0, 1]");
+                fail(here + ".probability", "probability " + shown(p) + " is not in [0, 1]");
             if (std::find(listed.begin(), listed.end(), r) != listed.end())
                 fail(here, "choice " + std::to_string(r - model_.rowBegin(s)) + " of state " + std::to_string(s) +
                                " is listed twice");

@@ -119,6 +119,9 @@ struct TraRow {
     int line;                // line of the row's first entry
 };
 
+/// How many more states than transitions a .tra header may declare (see parseTra).
+constexpr std::size_t kMaxStatesWithoutTransitions = std::size_t{1} << 20;
+
 struct Transitions {
     StateId numStates = 0;
     std::vector<TraRow> rows;  // sorted by (state, choice)
@@ -216,6 +219,13 @@ Transitions parseTra(std::string_view text, const std::string& file) {
         t.rows.back().end = t.entries.size();
     }
     if (!t.rows.empty()) closeRow(file, t.rows.back(), t.entries);
+    // Checked before anything is allocated per state: a header may not declare many more states than the file's
+    // transitions could ever touch (each state costs memory, also one that no line mentions).
+    if (t.numStates - 1 > t.entries.size() + kMaxStatesWithoutTransitions)
+        fail(file, 1,
+             "the header declares " + std::to_string(t.numStates) + " states but the file has only " +
+                 std::to_string(t.entries.size()) + " transitions (at most " +
+                 std::to_string(kMaxStatesWithoutTransitions) + " states more than transitions are accepted)");
     if (t.rows.size() != *counts[1])
         fail(file, 1,
              "the header declares " + std::to_string(*counts[1]) + " choices but the file has " +
@@ -269,6 +279,10 @@ Labels parseLab(std::string_view text, const std::string& file, StateId numState
             if (n == name) fail(file, 1, "label " + inQuotes(name) + " is declared twice");
         }
         declared.emplace_back(*index, std::move(name));
+        if (declared.size() > kMaxPropositions + 2)  // early, so that a huge line is not checked pairwise
+            fail(file, 1,
+                 "more than " + std::to_string(kMaxPropositions + 2) +
+                     " labels declared: at most 64 propositions besides init and deadlock are supported");
     }
     std::sort(declared.begin(), declared.end());
 

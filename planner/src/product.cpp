@@ -45,8 +45,7 @@ Product buildProduct(const LabeledMdp& mdp, const Pdfa& pdfa, const ProductOptio
         StateId& slot = index[std::size_t(s) * nq + q];
         if (slot == UINT32_MAX) {
             if (p.mdpState.size() >= options.maxStates)
-                throw LimitError("the product exceeds --max-states = " + std::to_string(options.maxStates) +
-                                 " states");
+                throw LimitError("the product exceeds --max-states = " + std::to_string(options.maxStates) + " states");
             slot = static_cast<StateId>(p.mdpState.size());
             p.mdpState.push_back(s);
             p.pdfaState.push_back(q);
@@ -67,7 +66,8 @@ Product buildProduct(const LabeledMdp& mdp, const Pdfa& pdfa, const ProductOptio
             builder.startRow(m.action(r));
             const auto succ = m.successors(r);
             const auto prob = m.probabilities(r);
-            for (std::size_t k = 0; k < succ.size(); ++k) builder.addEntry(discover(succ[k], step(q, succ[k])), prob[k]);
+            for (std::size_t k = 0; k < succ.size(); ++k)
+                builder.addEntry(discover(succ[k], step(q, succ[k])), prob[k]);
         }
         if (options.progress && x - reportedAt >= 65536) {
             options.progress(x, p.mdpState.size());

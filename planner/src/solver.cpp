@@ -1,13 +1,13 @@
 #include "poplar/planner/solver.h"
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <limits>
 #include <thread>
 
-#include "poplar/planner/errors.h"
 #include "lane_sweep.h"
+#include "poplar/planner/errors.h"
 #include "poplar/planner/structure.h"
 
 namespace poplar::planner {
@@ -117,8 +117,10 @@ WeightedSolver::WeightedSolver(const Product& product, const Objectives& objecti
     if (!order_) {
         const auto bad = improperStates(product.model);
         if (!bad.empty())
-            throw ModelError("Assumption 1 violated: an end component avoids the goal states, so some policy is "
-                             "not proper; product states: " + describeStates(bad));
+            throw ModelError(
+                "Assumption 1 violated: an end component avoids the goal states, so some policy is "
+                "not proper; product states: " +
+                describeStates(bad));
     }
     ClassMask present = 0;
     for (StateId x = 0; x < product.model.numStates(); ++x)
@@ -169,8 +171,8 @@ std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vec
     return out;
 }
 
-void WeightedSolver::solveAcyclic(const std::vector<std::vector<double>>& weights, std::size_t begin,
-                                  std::size_t end, std::vector<WeightedResult>& out) const {
+void WeightedSolver::solveAcyclic(const std::vector<std::vector<double>>& weights, std::size_t begin, std::size_t end,
+                                  std::vector<WeightedResult>& out) const {
     const std::size_t nc = product_.numClasses;
     std::vector<std::vector<double>> rewards;
     std::vector<std::size_t> tieLanes;  // lanes that need the lexicographic tie pass
@@ -179,9 +181,9 @@ void WeightedSolver::solveAcyclic(const std::vector<std::vector<double>>& weight
         if (needsTiePass(weights[k])) tieLanes.push_back(k - begin);
     }
     std::vector<detail::LaneMask> optimal;
-    detail::LaneSweepResult first = detail::laneSweep(product_, *order_, rewards, nullptr,
-                                                      tieLanes.empty() ? nullptr : &optimal, options_.tieTolerance,
-                                                      tieLanes.size() < rewards.size());
+    detail::LaneSweepResult first =
+        detail::laneSweep(product_, *order_, rewards, nullptr, tieLanes.empty() ? nullptr : &optimal,
+                          options_.tieTolerance, tieLanes.size() < rewards.size());
     for (std::size_t k = begin; k < end; ++k) {
         out[k].weights = weights[k];
         out[k].policy = Policy::deterministic(product_.model, std::move(first.choice[k - begin]));
@@ -189,14 +191,15 @@ void WeightedSolver::solveAcyclic(const std::vector<std::vector<double>>& weight
     }
     if (!tieLanes.empty()) {
         // Among the optimal rows of each tie lane, maximise the sum of all objectives (every weight 1).
-        const std::vector<double> secondary = classRewards(objectives_, nc, std::vector<double>(objectives_.size(), 1.0));
+        const std::vector<double> secondary =
+            classRewards(objectives_, nc, std::vector<double>(objectives_.size(), 1.0));
         std::vector<detail::LaneMask> allowed(optimal.size(), 0);
         for (std::size_t r = 0; r < optimal.size(); ++r)
             for (std::size_t j = 0; j < tieLanes.size(); ++j)
                 if ((optimal[r] >> tieLanes[j]) & 1u) allowed[r] |= detail::LaneMask(1u << j);
         detail::LaneSweepResult second =
-            detail::laneSweep(product_, *order_, std::vector<std::vector<double>>(tieLanes.size(), secondary),
-                              &allowed, nullptr, options_.tieTolerance, true);
+            detail::laneSweep(product_, *order_, std::vector<std::vector<double>>(tieLanes.size(), secondary), &allowed,
+                              nullptr, options_.tieTolerance, true);
         for (std::size_t j = 0; j < tieLanes.size(); ++j) {
             WeightedResult& res = out[begin + tieLanes[j]];
             res.policy = Policy::deterministic(product_.model, std::move(second.choice[j]));

@@ -1,5 +1,6 @@
 #include "poplar/sim/scenario.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -268,7 +269,10 @@ Scenario parseScenario(const std::string& yamlText, const std::string& sourceNam
     YAML::Node root;
     try {
         root = YAML::Load(yamlText);
-    } catch (const YAML::ParserException& e) {
+    } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is just "bad file"
+        throw InputError(SourceLocation{sourceName, e.mark.line + 1, ""},
+                         "YAML nested too deeply (" + std::to_string(e.depth()) + " levels)");
+    } catch (const YAML::Exception& e) {
         throw InputError(SourceLocation{sourceName, e.mark.line + 1, ""},
                          "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
     }

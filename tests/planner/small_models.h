@@ -82,8 +82,10 @@ inline Product randomProduct(std::size_t n, std::size_t classes, bool cyclic, Co
             const std::size_t k = 1 + rng.below(3);
             for (std::size_t j = 0; j < k; ++j) {
                 StateId target;
-                if (cyclic) target = StateId(rng.below(n + classes));
-                else target = StateId(s + 1 + rng.below(n + classes - s - 1));
+                if (cyclic)
+                    target = StateId(rng.below(n + classes));
+                else
+                    target = StateId(s + 1 + rng.below(n + classes - s - 1));
                 t.push_back(target);
                 w.push_back(0.1 + rng.uniform());
             }

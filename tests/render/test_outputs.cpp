@@ -85,6 +85,8 @@ TEST_CASE("videos open with OpenCV with the frames and size written", "[render][
             CHECK(video.path() == path);
             for (int k = 0; k < 12; ++k) video.write(renderer.draw(std::span(snaps).first(5 * k + 1)));
             CHECK(video.frames() == 12);
+            CHECK_FALSE(std::filesystem::exists(path));  // written to a temporary file until closed
+            video.close();
         }
         const Decoded d = decode(path);
         CHECK(d.frames == 12);
@@ -102,6 +104,7 @@ TEST_CASE("an unavailable codec falls back to Motion JPEG .avi and says so", "[r
         CHECK(video.codec() == "MJPG");
         CHECK(video.path() == avi);
         for (int k = 0; k < 7; ++k) video.write(Image(320, 180, {static_cast<std::uint8_t>(30 * k), 90, 160}));
+        video.close();
     }
     CHECK_FALSE(std::filesystem::exists(path));
     const Decoded d = decode(avi);
@@ -110,8 +113,14 @@ TEST_CASE("an unavailable codec falls back to Motion JPEG .avi and says so", "[r
 
     CHECK_THROWS_AS(render::VideoWriter(scratch("bad.gif"), 320, 180), InputError);
     CHECK_THROWS_AS(render::VideoWriter(scratch("odd.mp4"), 321, 180), InputError);
-    render::VideoWriter sized(scratch("sized.avi"), 320, 180);
-    CHECK_THROWS_AS(sized.write(Image(322, 180)), InputError);
+    {
+        render::VideoWriter sized(scratch("sized.avi"), 320, 180);
+        CHECK_THROWS_AS(sized.write(Image(322, 180)), InputError);
+    }
+    // Destroyed without close(): no video and no temporary file remain.
+    CHECK_FALSE(std::filesystem::exists(scratch("sized.avi")));
+    for (const auto& entry : std::filesystem::directory_iterator(scratch("sized.avi").parent_path()))
+        CHECK(entry.path().filename().string().rfind(".sized.tmp.", 0) == std::string::npos);
 }
 
 TEST_CASE("frame schedules resample physics-rate snapshots", "[render][video]") {

@@ -11,3 +11,8 @@ target_compile_definitions(bench_planner PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SO
 
 add_executable(paper_tables paper_tables.cpp)
 target_link_libraries(paper_tables PRIVATE poplar::planner nlohmann_json::nlohmann_json glpk::glpk)
+
+# Rollout throughput, physics and model engines (docs/benchmarks.md, "Rollouts").
+add_executable(bench_rollouts bench_rollouts.cpp)
+target_link_libraries(bench_rollouts PRIVATE poplar::sim benchmark::benchmark)
+target_compile_definitions(bench_rollouts PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

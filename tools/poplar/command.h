@@ -7,14 +7,21 @@
 
 namespace poplar::cli {
 
+class Job;
+
 /// Options every subcommand shares.
 struct GlobalOptions {
     bool quiet = false;
     bool verbose = false;
+    const Job* job = nullptr;  ///< the processes of this run (distributed.h); set by main
 };
 
 void registerPlan(CLI::App& app, const GlobalOptions& global);
 void registerExport(CLI::App& app, const GlobalOptions& global);
+void registerSimulate(CLI::App& app, const GlobalOptions& global);
+void registerValidate(CLI::App& app, const GlobalOptions& global);
+void registerRender(CLI::App& app, const GlobalOptions& global);
+void registerRegress(CLI::App& app, const GlobalOptions& global);
 
 /// "[a, b, c]" with `digits` decimals.
 std::string formatVector(const std::vector<double>& v, int digits = 4);

@@ -12,7 +12,7 @@ inline constexpr int kExitInternal = 3;  ///< internal error
 
 /// Thrown by a command after it wrote its outputs, when its verdict is FAIL (exit code 1).
 class VerdictFailed : public std::runtime_error {
-public:
+  public:
     VerdictFailed() : std::runtime_error("verdict failed") {}
 };
 

@@ -2,14 +2,17 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "command.h"
 #include "model_source.h"
+#include "output_dir.h"
 #include "poplar/planner/atomic_file.h"
 #include "poplar/planner/dot.h"
 #include "poplar/planner/drn_io.h"
 #include "poplar/planner/errors.h"
 #include "poplar/planner/prism_io.h"
+#include "product_estimate.h"
 #include "progress_bar.h"
 
 namespace poplar::cli {
@@ -26,28 +29,36 @@ struct ExportOptions {
 
 void run(const ExportOptions& o, const GlobalOptions& global) {
     LoadedModel model = loadModel(o.model);
-    const std::filesystem::path dir = o.out.empty() ? std::filesystem::path("out") / model.name() : std::filesystem::path(o.out);
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = outputDir(o.out, model.name());
     const std::string base = o.what;
     if (o.format == "dot") {
+        prepareOutputDir(dir);
         planner::writeFileAtomically(dir / "pdfa.dot", planner::pdfaToDot(*model.pdfa));
         planner::writeFileAtomically(dir / "preferences.dot", planner::preferenceGraphToDot(*model.pdfa));
         std::printf("wrote %s and %s\n", (dir / "pdfa.dot").c_str(), (dir / "preferences.dot").c_str());
         return;
     }
+    std::optional<planner::Product> product;  // the views refer to the product and the objectives
+    planner::Objectives objectives;
+    planner::ExplicitView view;
     if (o.what == "mdp") {
-        if (o.format == "prism") planner::exportPrism(model.mdp(), dir, base);
-        else planner::exportDrn(model.mdp(), dir / (base + ".drn"));
+        view = planner::explicitView(model.mdp());
     } else {
+        checkOutputDir(dir);  // before the long work rather than after it
+        announceProduct(model.mdp(), *model.pdfa, o.maxStates, global.verbose);
         ProgressBar bar("product", global.quiet);
         planner::ProductOptions po;
         po.maxStates = o.maxStates;
         po.progress = bar.callback();
-        const planner::Product product = planner::buildProduct(model.mdp(), *model.pdfa, po);
-        const planner::Objectives objectives = planner::makeObjectives(*model.pdfa);
-        if (o.format == "prism") planner::exportPrism(product, objectives, *model.pdfa, model.mdp(), dir, base);
-        else planner::exportDrn(product, objectives, *model.pdfa, model.mdp(), dir / (base + ".drn"));
+        product = planner::buildProduct(model.mdp(), *model.pdfa, po);
+        objectives = planner::makeObjectives(*model.pdfa);
+        view = planner::explicitView(*product, objectives, *model.pdfa, model.mdp());
     }
+    prepareOutputDir(dir);  // after the views checked the names, so that a refused export leaves no folder behind
+    if (o.format == "prism")
+        planner::exportPrism(view, dir, base);
+    else
+        planner::exportDrn(view, dir / (base + ".drn"));
     std::printf("wrote %s/%s.%s\n", dir.c_str(), base.c_str(), o.format == "prism" ? "{tra,lab,sta}" : "drn");
 }
 
@@ -57,8 +68,7 @@ void registerExport(CLI::App& app, const GlobalOptions& global) {
     auto options = std::make_shared<ExportOptions>();
     CLI::App* cmd = app.add_subcommand("export", "Export the MDP or product (PRISM, DRN) or the PDFA (DOT)");
     addModelOptions(*cmd, options->model);
-    cmd->add_option("--format", options->format, "prism, drn or dot")
-        ->check(CLI::IsMember({"prism", "drn", "dot"}));
+    cmd->add_option("--format", options->format, "prism, drn or dot")->check(CLI::IsMember({"prism", "drn", "dot"}));
     cmd->add_option("--what", options->what, "mdp or product (prism, drn)")->check(CLI::IsMember({"mdp", "product"}));
     cmd->add_option("--out", options->out, "Output folder (default out/<scenario name>)");
     cmd->add_option("--max-states", options->maxStates, "Refuse products with more states than this")

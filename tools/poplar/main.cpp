@@ -3,34 +3,59 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "command.h"
+#include "distributed.h"
 #include "exit_codes.h"
 #include "poplar/planner/errors.h"
 
+namespace {
+
+/// The message for a first argument that names no command (CLI11 itself would only say that one is required), or
+/// "" when the parse failed for another reason.
+std::string unknownCommand(const CLI::App& app) {
+    if (!app.get_subcommands().empty() || app.remaining().empty()) return "";
+    std::string commands;
+    for (const CLI::App* sub : app.get_subcommands({})) commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    return "poplar: error: unknown command '" + app.remaining().front() + "' (the commands are " + commands + ")";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     using namespace poplar;
-    CLI::App app{"poplar: plans with partially ordered preferences over temporal goals, and checks them in "
-                 "simulation"};
+    const cli::Job job(argc, argv);  // MPI ranks, or this process alone
+    CLI::App app{
+        "poplar: plans with partially ordered preferences over temporal goals, and checks them in "
+        "simulation"};
     app.require_subcommand(1);
     cli::GlobalOptions global;
+    global.job = &job;
+    global.quiet = !job.isRoot();  // progress bars on rank 0 only
     app.add_flag("-q,--quiet", global.quiet, "No progress bars");
     app.add_flag("-v,--verbose", global.verbose, "More detail (e.g. memory estimates)");
     cli::registerPlan(app, global);
     cli::registerExport(app, global);
+    cli::registerSimulate(app, global);
+    cli::registerValidate(app, global);
+    cli::registerRender(app, global);
+    cli::registerRegress(app, global);
     try {
         app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? cli::kExitOk : cli::kExitBadInput;
+    } catch (const CLI::ParseError& e) {  // the same on every rank: rank 0 prints it
+        if (const std::string unknown = unknownCommand(app); !unknown.empty())
+            return job.conclude(cli::kExitBadInput, unknown);
+        const int code = job.isRoot() ? app.exit(e) : e.get_exit_code();
+        return job.conclude(code == 0 ? cli::kExitOk : cli::kExitBadInput, "");
+    } catch (const cli::JobFailed& e) {  // another rank failed and reported it
+        return e.code();
     } catch (const cli::VerdictFailed& e) {
-        return cli::kExitFailed;
+        return job.conclude(cli::kExitFailed, "");
     } catch (const InputError& e) {
-        std::fprintf(stderr, "poplar: error: %s\n", e.what());
-        return cli::kExitBadInput;
+        return job.conclude(cli::kExitBadInput, std::string("poplar: error: ") + e.what());
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "poplar: internal error: %s\n", e.what());
-        return cli::kExitInternal;
+        return job.conclude(cli::kExitInternal, std::string("poplar: internal error: ") + e.what());
     }
-    return cli::kExitOk;
+    return job.conclude(cli::kExitOk, "");
 }

@@ -38,6 +38,9 @@ LoadedModel loadModel(const ModelOptions& o) {
     }
     m.mdpSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string pdfaPath = o.pdfa.empty() ? m.scenario->preferences : o.pdfa;
+    if (pdfaPath.empty())
+        throw InputError(SourceLocation{o.scenario, 0, "preferences"},
+                         "the scenario names no preference automaton; add the key or give --pdfa");
     m.pdfa = std::make_unique<planner::Pdfa>(planner::loadPdfa(pdfaPath));
     return m;
 }

@@ -6,9 +6,12 @@
 
 #include "command.h"
 #include "model_source.h"
+#include "output_dir.h"
 #include "plan_options.h"
 #include "poplar/planner/atomic_file.h"
 #include "poplar/planner/policy_io.h"
+#include "poplar/plot/front_plot.h"
+#include "product_estimate.h"
 #include "progress_bar.h"
 
 namespace poplar::cli {
@@ -30,6 +33,7 @@ struct PlanCommandOptions {
     PlanOptions plan;
     std::string out;
     bool writePolicies = false;
+    std::string plot;
 };
 
 void printTable(const planner::Plan& plan) {
@@ -58,19 +62,35 @@ void writePolicies(const std::filesystem::path& dir, const planner::Plan& plan, 
         planner::writePolicyJson(dir / (stem + ".json"), plan.product.model, policy, name);
         planner::writePolicyCsv(dir / (stem + ".csv"), plan.product.model, policy, name);
     };
-    for (std::size_t k = 0; k < plan.weighted.size(); ++k) write("policy-weights-" + std::to_string(k + 1), plan.weighted[k].policy);
-    for (std::size_t k = 0; k < plan.random.size(); ++k) write("policy-random-" + std::to_string(k + 1), plan.random[k].policy);
+    for (std::size_t k = 0; k < plan.weighted.size(); ++k)
+        write("policy-weights-" + std::to_string(k + 1), plan.weighted[k].policy);
+    for (std::size_t k = 0; k < plan.random.size(); ++k)
+        write("policy-random-" + std::to_string(k + 1), plan.random[k].policy);
     if (plan.front)
         for (std::size_t k = 0; k < plan.front->vertices.size(); ++k)
             write("policy-vertex-" + std::to_string(k + 1), plan.front->vertices[k].policy);
 }
 
+// The front vertices, random-weight and given-weight policies over the non-constant objectives; the first
+// --weights policy highlighted.
+void writePlot(const std::filesystem::path& file, const planner::Plan& plan, const std::string& name) {
+    plot::FrontPlotInput input{&plan.objectives, plan.front ? &*plan.front : nullptr,
+                               &plan.weighted,   &plan.random,
+                               std::nullopt,     name + ": Pareto front and planned policies"};
+    if (!plan.weighted.empty()) input.highlightWeighted = 0;
+    render::writePng(file, plot::drawScatterMatrix(plot::frontScatterMatrix(input)));
+    std::printf("wrote %s\n", file.string().c_str());
+}
+
 void run(const PlanCommandOptions& o, const GlobalOptions& global) {
     LoadedModel model = loadModel(o.model);
+    const std::filesystem::path dir = outputDir(o.out, model.name());
+    checkOutputDir(dir);  // before the long work rather than after it
     std::printf("MDP: %u states, %zu transitions (built in %.3f s)\n", model.mdp().numStates(),
                 model.mdp().model().numTransitions(), model.mdpSeconds);
-    ProgressBar bar("product", global.quiet);
     planner::PlanRequest request = makeRequest(o.plan, *model.pdfa);
+    announceProduct(model.mdp(), *model.pdfa, request.productOptions.maxStates, global.verbose);
+    ProgressBar bar("product", global.quiet);
     request.productOptions.progress = bar.callback();
     request.frontOptions.progress = bar.callback();
     planner::Plan plan = planner::makePlan(model.mdp(), *model.pdfa, request, model.mdpSeconds);
@@ -80,11 +100,11 @@ void run(const PlanCommandOptions& o, const GlobalOptions& global) {
                 plan.timings.weighted, plan.random.size(), plan.timings.random, plan.timings.front);
     printTable(plan);
 
-    const std::filesystem::path dir = o.out.empty() ? std::filesystem::path("out") / model.name() : std::filesystem::path(o.out);
-    std::filesystem::create_directories(dir);
+    prepareOutputDir(dir);
     planner::writeFileAtomically(dir / "plan.json", planner::planToJson(plan, *model.pdfa, request).dump(2) + "\n");
     if (o.writePolicies) writePolicies(dir, plan, model);
     std::printf("\nwrote %s\n", (dir / "plan.json").string().c_str());
+    if (!o.plot.empty()) writePlot(o.plot, plan, model.name());
 }
 
 }  // namespace
@@ -96,6 +116,9 @@ void registerPlan(CLI::App& app, const GlobalOptions& global) {
     addPlanOptions(*cmd, options->plan);
     cmd->add_option("--out", options->out, "Output folder (default out/<scenario name>)");
     cmd->add_flag("--write-policies", options->writePolicies, "Also write every policy as JSON and CSV");
+    cmd->add_option("--plot", options->plot,
+                    "Write the policies' value vectors as a scatter-plot matrix PNG (front vertices, random and "
+                    "given weights; the first --weights policy highlighted)");
     cmd->callback([options, &global] { run(*options, global); });
 }
 

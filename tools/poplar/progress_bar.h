@@ -9,7 +9,7 @@
 namespace poplar::cli {
 
 class ProgressBar {
-public:
+  public:
     ProgressBar(std::string label, bool quiet);
     ~ProgressBar();
     ProgressBar(const ProgressBar&) = delete;
@@ -22,7 +22,7 @@ public:
         return [this](std::size_t done, std::size_t total) { update(done, total); };
     }
 
-private:
+  private:
     std::string label_;
     bool enabled_;
     bool drawn_ = false;

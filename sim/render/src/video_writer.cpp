@@ -1,8 +1,14 @@
 #include "poplar/render/video_writer.h"
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <opencv2/videoio.hpp>
+#include <vector>
 
 #include "cv_image.h"
 #include "poplar/planner/errors.h"
@@ -21,6 +27,22 @@ std::string codecFor(std::string extension) {
     return "";
 }
 
+/// A new empty hidden file "<dir>/.<stem>.tmp.XXXXXX<ext>" next to `target`: the video is written there and renamed
+/// over the target when complete. It keeps the target's extension, from which FFMPEG picks the container.
+std::filesystem::path temporaryFor(const std::filesystem::path& target) {
+    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
+    const std::string extension = target.extension().string();
+    std::string pattern = (dir / ("." + target.stem().string() + ".tmp.XXXXXX" + extension)).string();
+    std::vector<char> buffer(pattern.begin(), pattern.end());
+    buffer.push_back('\0');
+    const int fd = ::mkstemps(buffer.data(), static_cast<int>(extension.size()));
+    if (fd < 0)
+        throw InputError(SourceLocation{target.string(), 0, "--out"},
+                         "cannot create a temporary file in '" + dir.string() + "': " + std::strerror(errno));
+    ::close(fd);
+    return buffer.data();
+}
+
 bool open(cv::VideoWriter& writer, const std::filesystem::path& path, const std::string& codec, double fps,
           cv::Size size) {
     if (codec.size() != 4) return false;
@@ -28,35 +50,47 @@ bool open(cv::VideoWriter& writer, const std::filesystem::path& path, const std:
     return writer.open(path.string(), cv::CAP_FFMPEG, fourcc, fps, size) && writer.isOpened();
 }
 
+void removeQuietly(const std::filesystem::path& path) {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+}
+
 }  // namespace
 
 struct VideoWriter::Impl {
     cv::VideoWriter writer;
     std::filesystem::path path;
+    std::filesystem::path temporary;  // empty once closed
     std::string codec;
     std::string warning;
     cv::Size size;
     std::size_t frames = 0;
 };
 
-VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int height, const VideoOptions& options)
-    : impl_(std::make_unique<Impl>()) {
-    const SourceLocation where{path.string(), 0, "--out"};
-    const std::string natural = codecFor(path.extension().string());
-    if (natural.empty())
-        throw InputError(where,
+void VideoWriter::check(const std::filesystem::path& path, int width, int height, const VideoOptions& options) {
+    if (codecFor(path.extension().string()).empty())
+        throw InputError(SourceLocation{path.string(), 0, "--out"},
                          "unknown video extension '" + path.extension().string() + "' (use .mp4, .avi or .webm)");
     if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0)
         throw InputError(SourceLocation{path.string(), 0, "--size"},
                          "video frames need an even, positive width and height, not " + std::to_string(width) + " x " +
                              std::to_string(height));
     if (!(options.fps > 0)) throw InputError(SourceLocation{path.string(), 0, "--fps"}, "must be positive");
+}
+
+VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int height, const VideoOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+    check(path, width, height, options);
+    const SourceLocation where{path.string(), 0, "--out"};
+    const std::string natural = codecFor(path.extension().string());
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
 
     impl_->size = {width, height};
     impl_->codec = options.fourcc.empty() ? natural : options.fourcc;
     impl_->path = path;
-    if (open(impl_->writer, path, impl_->codec, options.fps, impl_->size)) return;
+    impl_->temporary = temporaryFor(path);
+    if (open(impl_->writer, impl_->temporary, impl_->codec, options.fps, impl_->size)) return;
+    removeQuietly(impl_->temporary);
 
     std::filesystem::path fallback = path;
     fallback.replace_extension(".avi");
@@ -64,12 +98,17 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
                      " is not available; writing Motion JPEG to " + fallback.string() + " instead";
     impl_->codec = "MJPG";
     impl_->path = fallback;
-    if (!open(impl_->writer, fallback, impl_->codec, options.fps, impl_->size))
+    impl_->temporary = temporaryFor(fallback);
+    if (!open(impl_->writer, impl_->temporary, impl_->codec, options.fps, impl_->size)) {
+        removeQuietly(impl_->temporary);
         throw InputError(where, "cannot open a video writer (not even Motion JPEG .avi at " + fallback.string() + ")");
+    }
 }
 
 VideoWriter::~VideoWriter() {
-    if (impl_) close();
+    if (!impl_ || impl_->temporary.empty()) return;
+    impl_->writer.release();
+    removeQuietly(impl_->temporary);  // never closed: the target stays as it was
 }
 
 void VideoWriter::write(const Image& frame) {
@@ -77,13 +116,25 @@ void VideoWriter::write(const Image& frame) {
         throw InputError(SourceLocation{impl_->path.string(), 0, ""}, "frame of " + std::to_string(frame.width) +
                                                                           " x " + std::to_string(frame.height) +
                                                                           " pixels in a video of another size");
-    POPLAR_ASSERT(impl_->writer.isOpened(), "write after close");
+    POPLAR_ASSERT(!impl_->temporary.empty(), "write after close");
     impl_->writer.write(toMat(frame));
     ++impl_->frames;
 }
 
 std::size_t VideoWriter::frames() const { return impl_->frames; }
-void VideoWriter::close() { impl_->writer.release(); }
+void VideoWriter::close() {
+    POPLAR_ASSERT(!impl_->temporary.empty(), "video closed twice");
+    impl_->writer.release();
+    std::error_code error;
+    std::filesystem::rename(impl_->temporary, impl_->path, error);
+    if (error) {
+        removeQuietly(impl_->temporary);
+        impl_->temporary.clear();
+        throw InputError(SourceLocation{impl_->path.string(), 0, "--out"},
+                         "cannot replace the file: " + error.message());
+    }
+    impl_->temporary.clear();
+}
 const std::filesystem::path& VideoWriter::path() const { return impl_->path; }
 const std::string& VideoWriter::codec() const { return impl_->codec; }
 const std::string& VideoWriter::warning() const { return impl_->warning; }

@@ -18,7 +18,7 @@ struct SourceLocation {
 
 /// Bad user input: a file, a flag, a model that violates the assumptions. Its message names file, line and key.
 class InputError : public std::runtime_error {
-public:
+  public:
     explicit InputError(const std::string& message) : std::runtime_error(message) {}
     InputError(const SourceLocation& where, const std::string& problem)
         : std::runtime_error(format(where, problem)), where_(where) {}
@@ -35,19 +35,19 @@ public:
         return out + problem;
     }
 
-private:
+  private:
     SourceLocation where_;
 };
 
 /// A model that breaks an assumption of the method (e.g. an end component that avoids termination).
 class ModelError : public InputError {
-public:
+  public:
     using InputError::InputError;
 };
 
 /// A resource limit (states, rollouts, grid size) was exceeded; also user-facing, exit code 2.
 class LimitError : public InputError {
-public:
+  public:
     using InputError::InputError;
 };
 

@@ -30,6 +30,8 @@ class Guard {
     /// The guard's value on `symbol` (bit i = proposition i holds); a loop over the postfix nodes.
     bool eval(std::uint32_t symbol) const;
     const std::string& text() const { return text_; }
+    /// The number of nodes eval() visits (propositions, constants and operators): the cost of one evaluation.
+    std::size_t size() const { return nodes_.size(); }
 
   private:
     enum class Op : std::uint8_t { kTrue, kFalse, kProp, kNot, kAnd, kOr };

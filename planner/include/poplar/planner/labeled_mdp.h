@@ -17,12 +17,12 @@ inline constexpr std::size_t kMaxPropositions = 64;
 
 /// A validated terminating labeled MDP. Construction throws ModelError on a violated requirement.
 class LabeledMdp {
-public:
+  public:
     /// Validates: probabilities in (0, 1], rows sum to 1 within 1e-9, exactly one state without actions (the
     /// terminal one), every other state has an action, terminal reachable from the initial state, at most 64
     /// propositions. `stateNames` may be empty (names are then the indices).
-    LabeledMdp(SparseModel model, std::vector<std::string> propositions, std::vector<Label> labels,
-               StateId terminal, std::vector<std::string> stateNames = {});
+    LabeledMdp(SparseModel model, std::vector<std::string> propositions, std::vector<Label> labels, StateId terminal,
+               std::vector<std::string> stateNames = {});
 
     const SparseModel& model() const { return model_; }
     const std::vector<std::string>& propositions() const { return propositions_; }
@@ -35,7 +35,7 @@ public:
     std::string stateName(StateId s) const;
     const std::vector<std::string>& stateNames() const { return stateNames_; }
 
-private:
+  private:
     SparseModel model_;
     std::vector<std::string> propositions_;
     std::vector<Label> labels_;

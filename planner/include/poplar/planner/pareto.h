@@ -25,8 +25,8 @@ std::vector<std::vector<double>> randomWeights(std::size_t count, std::size_t di
 std::vector<WeightedResult> solveRandomWeights(const WeightedSolver& solver, std::size_t count, std::uint64_t seed);
 
 struct FrontOptions {
-    double epsilon = 1e-6;           ///< stop when no corner weight improves by more than this
-    std::size_t maxSolves = 100'000; ///< safety limit
+    double epsilon = 1e-6;            ///< stop when no corner weight improves by more than this
+    std::size_t maxSolves = 100'000;  ///< safety limit
     double constantTolerance = 1e-12;
     ProgressFn progress;
 };
@@ -44,8 +44,8 @@ struct Front {
     std::vector<std::size_t> constantObjectives;  ///< objectives with one value for every policy (left out)
     std::vector<double> constantValues;           ///< their values
     std::vector<std::size_t> freeObjectives;      ///< the others: the geometry's axes
-    double epsilon = 0;  ///< requested
-    double gap = 0;      ///< certified: no policy beats the front's upper surface by more than this at any weight
+    double epsilon = 0;                           ///< requested
+    double gap = 0;  ///< certified: no policy beats the front's upper surface by more than this at any weight
     std::size_t solves = 0;
 };
 
@@ -56,7 +56,7 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options = {
 struct Mixture {
     std::vector<std::size_t> vertex;  ///< indices into Front::vertices (at most free objectives + 1)
     std::vector<double> weight;
-    std::vector<double> value;        ///< sum_j weight[j] * value of vertex j
+    std::vector<double> value;  ///< sum_j weight[j] * value of vertex j
 };
 
 /// A mixture whose value is >= target in every objective and lies on the front (equal to the target when the

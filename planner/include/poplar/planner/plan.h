@@ -4,11 +4,10 @@
 /// front), with sizes and timings, and its JSON form (plan.json).
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "poplar/planner/labeled_mdp.h"
 #include "poplar/planner/pareto.h"
@@ -40,7 +39,7 @@ struct Plan {
     std::vector<WeightedResult> weighted;  ///< one per requested weight vector, in order
     std::vector<WeightedResult> random;    ///< one per random weight vector
     std::optional<Front> front;
-    std::vector<Mixture> mixtures;         ///< one per target: vertex policies to mix
+    std::vector<Mixture> mixtures;  ///< one per target: vertex policies to mix
     PlanTimings timings;
     std::size_t mdpStates = 0, mdpTransitions = 0;
 };
@@ -58,6 +57,11 @@ struct RandomSummary {
     std::size_t dominatedPairs = 0;
 };
 RandomSummary summariseRandom(const std::vector<WeightedResult>& results);
+
+/// Parses "x1,x2,...": exactly `count` finite numbers, one per objective. Throws InputError naming `flag` on a
+/// problem; `noun` names the numbers in the count message ("weights", "values").
+std::vector<double> parseNumberList(const std::string& text, std::size_t count, const std::string& flag,
+                                    const std::string& noun);
 
 /// Parses "w1,w2,...": exactly `count` finite, non-negative numbers with a positive sum (normalised to 1).
 /// Throws InputError naming `flag` on a problem.

@@ -13,7 +13,7 @@ namespace poplar::planner {
 /// A memoryless policy on a SparseModel: deterministic (one chosen row per state, compact) or stochastic (a
 /// probability per row, summing to 1 over each state's rows). Goal states have no rows and no choice.
 class Policy {
-public:
+  public:
     Policy() = default;
     /// The policy choosing row `choice[s]` (a global row id inside s's group) in every state with rows.
     static Policy deterministic(const SparseModel& model, std::vector<RowId> choice);
@@ -28,8 +28,8 @@ public:
     /// Number of states the policy covers.
     std::size_t numStates() const { return choice_.size(); }
 
-private:
-    std::vector<RowId> choice_;  // per state (all policies: the most likely row)
+  private:
+    std::vector<RowId> choice_;    // per state (all policies: the most likely row)
     std::vector<double> rowProb_;  // per row; empty for deterministic policies
 };
 

@@ -26,10 +26,10 @@ struct ProductOptions {
 /// Reachable product MDP x PDFA. Its goal states X_G = {s_bot} x Q have no rows; each carries the class of its q.
 struct Product {
     static constexpr std::uint32_t kNotGoal = UINT32_MAX;
-    SparseModel model;                    ///< the product's transitions; actions named as in the MDP
-    std::vector<StateId> mdpState;        ///< product state -> s
-    std::vector<std::uint32_t> pdfaState; ///< product state -> q
-    std::vector<std::uint32_t> goalClass; ///< product state -> class index for goal states, kNotGoal otherwise
+    SparseModel model;                     ///< the product's transitions; actions named as in the MDP
+    std::vector<StateId> mdpState;         ///< product state -> s
+    std::vector<std::uint32_t> pdfaState;  ///< product state -> q
+    std::vector<std::uint32_t> goalClass;  ///< product state -> class index for goal states, kNotGoal otherwise
     std::uint32_t numClasses = 0;
 
     bool isGoal(StateId x) const { return goalClass[x] != kNotGoal; }
@@ -45,8 +45,8 @@ std::string productStateName(const Product& product, const LabeledMdp& mdp, cons
 /// The reachability objectives: objective i is "reach Z_i", Z_i the goal states whose class lies in the
 /// up-closure of class i; objectives are in class (file) order and named after their class.
 struct Objectives {
-    std::vector<std::string> names;     ///< class names
-    std::vector<ClassMask> classes;     ///< Z_i as a class mask (the up-closure of class i)
+    std::vector<std::string> names;  ///< class names
+    std::vector<ClassMask> classes;  ///< Z_i as a class mask (the up-closure of class i)
 
     std::size_t size() const { return names.size(); }
     /// The value vector V_i = sum over classes c in Z_i of outcome[c].

@@ -17,7 +17,7 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
 
 /// The random stream `stream` of `seed`: draw k returns mix64(key + (k + 1) * golden), key derived from both.
 class CounterRng {
-public:
+  public:
     constexpr CounterRng(std::uint64_t seed, std::uint64_t stream)
         : key_(mix64(mix64(seed ^ 0x6a09e667f3bcc909ULL) + stream * 0x9e3779b97f4a7c15ULL)) {}
 
@@ -35,7 +35,8 @@ public:
     }
     /// Exponential(1).
     double exponential() { return -std::log1p(-uniform()); }
-private:
+
+  private:
     std::uint64_t key_;
     std::uint64_t counter_ = 0;
 };

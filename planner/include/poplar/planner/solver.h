@@ -23,19 +23,19 @@ struct SolverOptions {
 /// Result of one weighted solve.
 struct WeightedResult {
     std::vector<double> weights;
-    Policy policy;               ///< deterministic memoryless
-    std::vector<double> value;   ///< V_i per objective
-    std::vector<double> outcomes;///< probability of each class
-    double scalarValue = 0;      ///< sum_i w_i V_i at x0
-    double gap = 0;              ///< interval-iteration gap (0 for the exact acyclic sweep)
-    double lower = 0, upper = 0; ///< bounds on the optimal weighted value at x0 (equal for the exact sweep)
-    bool exact = true;           ///< solved by one backward sweep
+    Policy policy;                 ///< deterministic memoryless
+    std::vector<double> value;     ///< V_i per objective
+    std::vector<double> outcomes;  ///< probability of each class
+    double scalarValue = 0;        ///< sum_i w_i V_i at x0
+    double gap = 0;                ///< interval-iteration gap (0 for the exact acyclic sweep)
+    double lower = 0, upper = 0;   ///< bounds on the optimal weighted value at x0 (equal for the exact sweep)
+    bool exact = true;             ///< solved by one backward sweep
     std::size_t iterations = 0;
 };
 
 /// Solver bound to one product: analyses it once (acyclic? improper states?) and then solves many weights.
 class WeightedSolver {
-public:
+  public:
     /// Throws ModelError naming states when an end component avoids the goal states (Assumption 1 violated).
     WeightedSolver(const Product& product, const Objectives& objectives, SolverOptions options = {});
 
@@ -50,7 +50,7 @@ public:
     const Product& product() const { return product_; }
     const Objectives& objectives() const { return objectives_; }
 
-private:
+  private:
     bool needsTiePass(const std::vector<double>& weights) const;
     void finish(WeightedResult& res) const;
     void solveAcyclic(const std::vector<std::vector<double>>& weights, std::size_t begin, std::size_t end,

@@ -18,7 +18,7 @@ using ActionId = std::uint32_t;
 
 /// Immutable row-grouped sparse matrix of an MDP-like model. States with no rows are absorbing (goal) states.
 class SparseModel {
-public:
+  public:
     SparseModel() = default;
 
     StateId numStates() const { return static_cast<StateId>(groupStart_.size() - 1); }
@@ -48,7 +48,7 @@ public:
     const std::vector<double>& prob() const { return prob_; }
     const std::vector<ActionId>& rowAction() const { return rowAction_; }
 
-private:
+  private:
     friend class SparseModelBuilder;
     std::vector<RowId> groupStart_{0};
     std::vector<std::uint32_t> rowStart_{0};
@@ -61,7 +61,7 @@ private:
 
 /// Assembles a SparseModel state by state, row by row. Entries of one row that hit the same successor are merged.
 class SparseModelBuilder {
-public:
+  public:
     SparseModelBuilder() = default;
     /// Pre-size the arrays (optional).
     void reserve(std::size_t states, std::size_t rows, std::size_t entries);
@@ -85,7 +85,7 @@ public:
     /// Closes the model. Every column must be < the number of states.
     SparseModel build(StateId initial) &&;
 
-private:
+  private:
     void closeRow();
     void closeState();
     SparseModel model_;

@@ -1,0 +1,4 @@
+# The CLI on bad input: exit codes, messages, no partial outputs (bad_input.sh; docs/robustness.md).
+add_test(NAME "cli: bad input" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:poplar>
+                                       ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: bad input" PROPERTIES LABELS cli TIMEOUT 1200)

@@ -1,0 +1,170 @@
+#!/usr/bin/env bash
+# The CLI on bad input (docs/robustness.md): runs the built poplar binary on each kind of bad input and checks the
+# exit code (2), the message on stderr, and that nothing was written: every case runs in a fresh empty working
+# folder, which must still be empty afterwards, and no folder named by --out may appear. A few good runs check
+# the output folder rules and the verbose memory estimate. Usage: bad_input.sh POPLAR_BINARY SOURCE_DIR
+set -u
+poplar=$(realpath "$1")
+src=$(realpath "$2")
+work=$(mktemp -d "${TMPDIR:-/tmp}/poplar-cli-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+inputs="$work/inputs"
+mkdir -p "$inputs"
+cases=0
+failures=0
+
+fail() {
+    echo "FAIL [$cases] $*"
+    failures=$((failures + 1))
+}
+
+# run EXPECTED_CODE MESSAGE ARGS...: poplar -q ARGS in a fresh working folder; checks the exit code, that stderr
+# contains MESSAGE (fixed text; "" for any) and that the working folder stays empty. The folder is left in $run.
+run() {
+    local expected=$1 message=$2
+    shift 2
+    cases=$((cases + 1))
+    run="$work/run-$cases"
+    mkdir -p "$run"
+    local code=0
+    (cd "$run" && timeout 300 "$poplar" -q "$@" >"$work/stdout-$cases" 2>"$work/stderr-$cases") || code=$?
+    if [ "$code" -ne "$expected" ]; then
+        fail "poplar $*: exit code $code, expected $expected; stderr: $(head -c 400 "$work/stderr-$cases")"
+    elif [ -n "$message" ] && ! grep -qF -- "$message" "$work/stderr-$cases"; then
+        fail "poplar $*: stderr lacks '$message': $(head -c 400 "$work/stderr-$cases")"
+    fi
+}
+
+# bad ARGS...: like run, expecting exit code 2 and MESSAGE, and an untouched working folder.
+bad() {
+    run 2 "$@"
+    if [ -n "$(ls -A "$run")" ]; then
+        fail "poplar ${*:2}: left $(ls -A "$run" | head -3 | tr '\n' ' ')behind"
+    fi
+}
+
+garden="$src/scenarios/garden.yaml"
+pdfa="$src/scenarios/garden.pdfa.yaml"
+prism="$src/tests/data/prism"
+example="$src/tests/data/pdfa/example1.pdfa.yaml"
+out="--out=$work/never"  # a folder no failing case may create
+
+# Scenario variants: the garden with one line replaced (sed expression), next to a copy of its PDFA.
+cp "$pdfa" "$inputs/garden.pdfa.yaml"
+variant() {
+    sed "$2" "$garden" >"$inputs/$1.yaml"
+    echo "$inputs/$1.yaml"
+}
+syntax=$(variant syntax 's/^  width: 5/  width: [5/')
+wide=$(variant wide 's/^  width: 5/  width: 65/')
+unknown=$(variant unknown 's/^  height: 4/  height: 4\n  depth: 2/')
+escape=$(variant escape 's/^name: garden/name: ..\/escaped/')
+nopref=$(variant nopref '/^preferences:/d')
+small=$(variant small 's/battery: 12/battery: 3/')  # a small MDP for the cases that get as far as building it
+python3 - "$inputs" <<'PY'
+import sys
+d = sys.argv[1]
+props = lambda n: ", ".join("p%d" % i for i in range(n))
+def pdfa(name, n, guard, extra="classes: {c: [q]}"):
+    open("%s/%s.pdfa.yaml" % (d, name), "w").write(
+        "propositions: [%s]\nstates: [q]\ninitial: q\ntransitions: [{from: q, guard: \"%s\", to: q}]\n%s\n"
+        % (props(n), guard, extra))
+pdfa("props21", 21, "true")
+pdfa("unknown-key", 2, "true", "classes: {c: [q]}\ncolours: [red]")
+pdfa("slow", 20, " | ".join(["true"] * 201))  # 401 guard nodes on 2^20 labels
+open(d + "/deep.yaml", "w").write("name: " + "[" * 100000 + "\n")
+open(d + "/huge.tra", "w").write("4000000000 1 1\n0 0 0 1\n")
+open(d + "/many.lab", "w").write(" ".join('%d="l%d"' % (i, i) for i in range(1, 70)) + ' 0="init"\n0: 0\n')
+PY
+mkdir -p "$work/foreign"
+echo "someone's notes" >"$work/foreign/notes.txt"
+echo "a file" >"$work/afile"
+
+# Usage: unknown command, flag, missing command.
+bad "unknown command 'frobnicate' (the commands are plan, export" frobnicate
+bad "A subcommand is required"
+bad "The following argument was not expected: --bogus" plan --bogus "$small" "$out"
+# Ranges and choices.
+bad "--epsilon: Value 2 not in range" plan "$small" --epsilon 2 "$out"
+bad "--random: Value 100001 not in range 0 to 100000" plan "$small" --random 100001 "$out"
+bad "--random: Value -1 not in range" plan "$small" --random -1 "$out"
+bad "--max-states: Value 0 not in range 1 to 4294967296" plan "$small" --max-states 0 "$out"
+bad "--format: svg not in {prism,drn,dot}" export "$small" --format svg "$out"
+bad "--what: mdp2 not in {mdp,product}" export "$small" --what mdp2 "$out"
+# Conflicting or incomplete model sources.
+bad "give either a scenario or --tra/--lab, not both" plan "$small" --tra "$prism/small.tra" --lab "$prism/small.lab" "$out"
+bad "no model: give a scenario file, or --tra and --lab with --pdfa" plan --tra "$prism/small.tra" "$out"
+bad "--tra/--lab need --pdfa" plan --tra "$prism/small.tra" --lab "$prism/small.lab" "$out"
+bad "preferences: the scenario names no preference automaton; add the key or give --pdfa" plan "$nopref" "$out"
+# Weights.
+bad "--weights: '1,2' has 2 weights but there are 4 objectives" plan "$small" --weights 1,2 "$out"
+bad "--weights: the weights '0,0,0,0' do not sum to a positive number" plan "$small" --weights 0,0,0,0 "$out"
+bad "--weights: 'x' in '1,x,1,1' is not a number" plan "$small" --weights 1,x,1,1 "$out"
+bad "--weights: 'inf' in '1,inf,1,1' is not a number" plan "$small" --weights 1,inf,1,1 "$out"
+bad "--weights: weight -1 is negative" plan "$small" --weights 1,-1,1,1 "$out"
+# Files: missing, a folder, malformed, out of range, too large.
+bad "missing.yaml: cannot open the scenario file" plan "$inputs/missing.yaml" "$out"
+bad "$inputs: is a folder, not a scenario file" plan "$inputs" "$out"
+bad "$syntax:6: YAML syntax error" plan "$syntax" "$out"
+bad "$wide:5: garden.width: must be between 1 and 64, got 65" plan "$wide" "$out"
+bad "$unknown:7: garden.depth: unknown key" plan "$unknown" "$out"
+bad "$inputs/deep.yaml:2: YAML nested too deeply" plan "$inputs/deep.yaml" "$out"
+bad "props21.pdfa.yaml:1: propositions: 21 propositions; at most 20 are supported" plan "$small" --pdfa "$inputs/props21.pdfa.yaml" "$out"
+bad "unknown-key.pdfa.yaml:6: unknown key 'colours'" plan "$small" --pdfa "$inputs/unknown-key.pdfa.yaml" "$out"
+bad "slow.pdfa.yaml:1: propositions: 20 propositions (1048576 labels) and guards of 401" plan "$small" --pdfa "$inputs/slow.pdfa.yaml" "$out"
+bad "huge.tra:1: the header declares 4000000000 states but the file has only 1 transitions" plan --tra "$inputs/huge.tra" --lab "$prism/small.lab" --pdfa "$example" "$out"
+bad "many.lab:1: more than 66 labels declared" plan --tra "$prism/small.tra" --lab "$inputs/many.lab" --pdfa "$example" "$out"
+bad "missing.tra: cannot open the file" plan --tra "$inputs/missing.tra" --lab "$prism/small.lab" --pdfa "$example" "$out"
+# Limits.
+bad "the product exceeds --max-states = 100 states" plan "$small" --max-states 100 "$out"
+bad "the product exceeds --max-states = 100 states" export "$small" --max-states 100 "$out"
+# simulate, validate, render, regress: ranges, choices, policy selection, conflicting options.
+bad "--rollouts: Value 0 not in range" simulate "$small" --rollouts 0 "$out"
+bad "--engine: warp not in {physics,model}" simulate "$small" --engine warp "$out"
+bad "--threads: Value 0 not in range" simulate "$small" --threads 0 "$out"
+bad "--policy 3: the plan has only 2 random policies" simulate "$small" --random 2 --policy 3 "$out"
+bad "--policy K indexes one kind of policy" simulate "$small" --random 2 --weights 1,1,1,1 --policy 1 "$out"
+bad "--mixture: '0.5,0.5' has 2 values but there are 4 objectives" simulate "$small" --mixture 0.5,0.5 "$out"
+bad "--mixture: target value 1.5 is not a probability in [0, 1]" simulate "$small" --mixture 1.5,0,0,0 "$out"
+bad "give either --policy or --mixture, not both" simulate "$small" --policy 1 --mixture 1,1,1,1 "$out"
+bad "--memoryless needs --mixture" simulate "$small" --memoryless "$out"
+bad "--engine physics needs a garden scenario" simulate --engine physics --tra "$prism/small.tra" --lab "$prism/small.lab" --pdfa "$example" "$out"
+bad "--epsilon and --delta go together" validate "$small" --epsilon 0.05 "$out"
+bad "give either --rollouts or --epsilon/--delta, not both" validate "$small" --rollouts 10 --epsilon 0.05 --delta 0.05 "$out"
+bad "--alpha: Value 0 not in range" validate "$small" --alpha 0 "$out"
+bad "--interval: exact not in {wilson,clopper-pearson}" validate "$small" --interval exact "$out"
+bad "--engine physics needs a garden scenario" validate --engine physics --tra "$prism/small.tra" --lab "$prism/small.lab" --pdfa "$example" "$out"
+bad "--size: expected WIDTHxHEIGHT, e.g. 1280x720, not '640'" render "$small" --size 640 --out "$work/never/a.mp4"
+bad "unknown video extension '.gif'" render "$small" --out "$work/never/a.gif"
+bad "video frames need an even, positive width and height, not 641 x 360" render "$small" --size 641x360
+bad "a contact sheet (--grid) is written as .png" render "$small" --grid 2 --out "$work/never/a.mp4"
+bad "--grid: Value 401 not in range" render "$small" --grid 401 --out "$work/never/a.png"
+bad "render needs a garden scenario" render --tra "$prism/small.tra" --lab "$prism/small.lab" --pdfa "$example" --out "$work/never/a.mp4"
+bad "missing.yaml: no such file or folder" regress "$inputs/missing.yaml"
+bad "$syntax:6: YAML syntax error" regress "$syntax"
+# Output folders: a file, someone else's folder, a default folder the scenario's name cannot make.
+bad "$work/afile: output folder: it exists and is not a folder" plan "$small" --out "$work/afile"
+bad "$work/foreign: output folder: it is not empty and is not a poplar output folder" plan "$small" --out "$work/foreign"
+bad "$work/foreign: output folder: it is not empty" export "$small" --what mdp --out "$work/foreign"
+bad "the model name '../escaped' cannot name the default output folder" plan "$escape"
+[ "$(ls -A "$work/foreign")" = "notes.txt" ] || fail "the foreign folder was changed: $(ls -A "$work/foreign")"
+[ "$(cat "$work/afile")" = "a file" ] || fail "the file given as --out was changed"
+[ ! -e "$work/never" ] || fail "a failing run created the --out folder"
+
+# Good runs: a new folder gets the outputs and the marker; it can be reused; no temporary file stays behind.
+run 0 "" plan "$small" --out "$work/result"
+for f in .poplar-output plan.json; do [ -f "$work/result/$f" ] || fail "plan did not write $f"; done
+run 0 "" export "$small" --what mdp --out "$work/result"
+for f in mdp.tra mdp.lab mdp.sta; do [ -f "$work/result/$f" ] || fail "export did not write $f"; done
+ls -A "$work/result" | grep -q '\.tmp\.' && fail "temporary files left in $work/result"
+mkdir -p "$work/empty"
+run 0 "" export "$small" --format dot --out "$work/empty"
+[ -f "$work/empty/.poplar-output" ] && [ -f "$work/empty/pdfa.dot" ] || fail "an empty folder was not used"
+# Verbose: the memory estimate before the product is built (10460 MDP states x 6 PDFA states = 62760 pairs).
+cases=$((cases + 1))
+(cd "$work" && "$poplar" -v -q plan "$garden" --out "$work/result" >"$work/verbose" 2>&1) || fail "verbose plan failed"
+grep -q "product memory estimate: at most 62760 states, .* (of which the (s, q) index of 62760 pairs: 0.2 MiB)" \
+    "$work/verbose" || fail "no memory estimate in verbose mode: $(grep -i estimate "$work/verbose")"
+
+echo "$cases cases, $failures failures"
+[ "$failures" -eq 0 ]

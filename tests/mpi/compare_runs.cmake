@@ -1,0 +1,85 @@
+# Runs one poplar command as one process (2 threads) and on 2 MPI ranks (1 thread each) with the same seed, and
+# checks that the outputs are the same, field for field, but for the timings and the thread and rank counts.
+#   cmake -DPOPLAR=<poplar> -DMPIEXEC=<mpiexec> -DSUBCOMMAND=simulate|validate -DARGS="<arguments>" -DOUT=<dir>
+#         -P compare_runs.cmake
+# simulate runs with --per-rollout, so its rollouts.csv (one line per rollout, in index order) must match too.
+
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+if(SUBCOMMAND STREQUAL "simulate")
+    list(APPEND args --per-rollout)
+    set(json simulate.json)
+    set(other rollouts.csv)
+    set(ignored seconds rollouts_per_second threads ranks)
+elseif(SUBCOMMAND STREQUAL "validate")
+    set(json report.json)
+    set(other report.csv)
+    set(ignored seconds threads)
+else()
+    message(FATAL_ERROR "SUBCOMMAND must be simulate or validate, not '${SUBCOMMAND}'")
+endif()
+file(REMOVE_RECURSE ${OUT})
+
+# run(<name> <threads> [<launcher>...]): runs the command into OUT/<name>; sets <name>_rc and <name>_out.
+function(run name threads)
+    execute_process(COMMAND ${ARGN} ${POPLAR} -q ${SUBCOMMAND} ${args} --threads ${threads} --out ${OUT}/${name}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc MATCHES "^[01]$")  # 1: validate's verdict is FAIL, after writing every output
+        message(FATAL_ERROR "${name}: exit code ${rc}\n${out}\n${err}")
+    endif()
+    set(${name}_rc ${rc} PARENT_SCOPE)
+    set(${name}_out "${out}" PARENT_SCOPE)
+endfunction()
+
+run(one 2)
+run(ranks 1 ${MPIEXEC} --oversubscribe --allow-run-as-root -np 2)
+if(NOT one_rc EQUAL ranks_rc)
+    message(FATAL_ERROR "exit codes differ: one process ${one_rc}, 2 ranks ${ranks_rc}")
+endif()
+
+# Only rank 0 prints: the 2-rank run prints what the single process prints, once.
+string(REGEX MATCHALL "\nwrote " one_wrote "\n${one_out}")
+string(REGEX MATCHALL "\nwrote " ranks_wrote "\n${ranks_out}")
+list(LENGTH one_wrote one_count)
+list(LENGTH ranks_wrote ranks_count)
+if(one_count EQUAL 0 OR NOT one_count EQUAL ranks_count)
+    message(FATAL_ERROR "'wrote' lines: ${one_count} from one process, ${ranks_count} from 2 ranks:\n${ranks_out}")
+endif()
+
+file(READ ${OUT}/one/${json} one_json)
+file(READ ${OUT}/ranks/${json} ranks_json)
+if(SUBCOMMAND STREQUAL "simulate")
+    # The runs really had 1 and 2 ranks, and their counts add up.
+    string(JSON one_ranks GET "${one_json}" ranks)
+    string(JSON two_ranks GET "${ranks_json}" ranks)
+    if(NOT one_ranks EQUAL 1 OR NOT two_ranks EQUAL 2)
+        message(FATAL_ERROR "ranks: ${one_ranks} and ${two_ranks}, expected 1 and 2")
+    endif()
+    string(JSON rollouts GET "${ranks_json}" rollouts)
+    string(JSON off_model GET "${ranks_json}" off_model count)
+    string(JSON classes LENGTH "${ranks_json}" classes)
+    set(counted 0)
+    math(EXPR last "${classes} - 1")
+    foreach(c RANGE ${last})
+        string(JSON name GET "${ranks_json}" classes ${c})
+        string(JSON count GET "${ranks_json}" counts ${name})
+        math(EXPR counted "${counted} + ${count}")
+    endforeach()
+    math(EXPR counted "${counted} + ${off_model}")
+    if(NOT counted EQUAL rollouts)
+        message(FATAL_ERROR "2 ranks: the class counts and off-model rollouts sum to ${counted}, not ${rollouts}")
+    endif()
+endif()
+foreach(key IN LISTS ignored)
+    string(JSON one_json REMOVE "${one_json}" ${key})
+    string(JSON ranks_json REMOVE "${ranks_json}" ${key})
+endforeach()
+if(NOT one_json STREQUAL ranks_json)
+    message(FATAL_ERROR "${json} differs between one process and 2 ranks:\n${one_json}\n---\n${ranks_json}")
+endif()
+
+file(READ ${OUT}/one/${other} one_other)
+file(READ ${OUT}/ranks/${other} ranks_other)
+if(one_other STREQUAL "" OR NOT one_other STREQUAL ranks_other)
+    message(FATAL_ERROR "${other} differs between one process and 2 ranks (or is empty)")
+endif()
+message(STATUS "${SUBCOMMAND}: one process and 2 ranks agree (exit code ${one_rc})")

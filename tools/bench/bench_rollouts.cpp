@@ -1,0 +1,95 @@
+// Rollout throughput of the garden's equal-weight policy: the physics executor (Box2D, kDefaultSlots slots per
+// world) and the model engine (the product MDP), on 1 and 2 threads, for the deterministic and the stochastic
+// garden. Each iteration is one runRollouts call with a fresh seed; rollouts_per_s is over wall-clock time.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "poplar/planner/pdfa_yaml.h"
+#include "poplar/planner/product.h"
+#include "poplar/planner/solver.h"
+#include "poplar/sim/executor.h"
+#include "poplar/sim/garden_mdp.h"
+#include "poplar/sim/model_sampler.h"
+#include "poplar/sim/rollout.h"
+#include "poplar/sim/rollout_policy.h"
+#include "poplar/sim/scenario.h"
+
+namespace {
+
+using namespace poplar;
+
+/// A scenario planned once: its product and the compiled equal-weight policy.
+struct Planned {
+    sim::Scenario scenario;
+    sim::GardenMdp garden;
+    planner::Pdfa pdfa;
+    planner::Product product;
+    planner::Objectives objectives;
+    planner::Policy policy;
+    sim::RolloutPolicy rolloutPolicy;
+
+    explicit Planned(const std::string& file)
+        : scenario(sim::loadScenario(std::string(POPLAR_SOURCE_DIR) + "/scenarios/" + file)),
+          garden(scenario),
+          pdfa(planner::loadPdfa(scenario.preferences)),
+          product(planner::buildProduct(garden.mdp(), pdfa)),
+          objectives(planner::makeObjectives(pdfa)),
+          policy(planner::WeightedSolver(product, objectives)
+                     .solve(std::vector<double>(pdfa.numClasses(), 1.0 / pdfa.numClasses()))
+                     .policy),
+          rolloutPolicy(product, policy) {}
+};
+
+const Planned& planned(std::int64_t stochastic) {
+    static const Planned deterministic("garden.yaml"), random("garden-stochastic.yaml");
+    return stochastic ? random : deterministic;
+}
+
+void runEngine(benchmark::State& state, const sim::RolloutEngine& engine, const planner::Objectives& objectives,
+               std::uint64_t rolloutsPerIteration) {
+    sim::RolloutOptions options;
+    options.rollouts = rolloutsPerIteration;
+    options.threads = static_cast<int>(state.range(1));
+    std::uint64_t steps = 0;
+    for (auto _ : state) {
+        const sim::RolloutSummary s = sim::runRollouts(engine, objectives, options);
+        steps += s.totalSteps;
+        ++options.seed;
+    }
+    const double rollouts = static_cast<double>(state.iterations()) * double(rolloutsPerIteration);
+    state.SetItemsProcessed(static_cast<std::int64_t>(rollouts));
+    state.counters["rollouts_per_s"] = benchmark::Counter(rollouts, benchmark::Counter::kIsRate);
+    state.counters["steps_per_rollout"] = double(steps) / rollouts;
+}
+
+void physicsRollouts(benchmark::State& state) {
+    const Planned& p = planned(state.range(0));
+    const sim::PhysicsExecutor executor(p.scenario, p.garden, p.product, p.pdfa, p.rolloutPolicy);
+    runEngine(state, executor, p.objectives, 2'000);
+}
+
+void modelRollouts(benchmark::State& state) {
+    const Planned& p = planned(state.range(0));
+    const sim::ModelSampler sampler(p.product, p.rolloutPolicy);
+    runEngine(state, sampler, p.objectives, 1'000'000);
+}
+
+BENCHMARK(physicsRollouts)
+    ->ArgNames({"stochastic", "threads"})
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(modelRollouts)
+    ->ArgNames({"stochastic", "threads"})
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,168 @@
+#include "policy_selection.h"
+
+#include <sstream>
+
+#include "poplar/planner/errors.h"
+#include "poplar/planner/pareto.h"
+#include "poplar/planner/plan.h"
+
+namespace poplar::cli {
+
+namespace {
+
+/// "t1,...,tN": exactly `count` numbers in [0, 1].
+std::vector<double> parseTarget(const std::string& text, std::size_t count) {
+    std::vector<double> t = planner::parseNumberList(text, count, "--mixture", "values");
+    for (double x : t)
+        if (x < 0 || x > 1) {
+            std::ostringstream shown;
+            shown << x;
+            throw InputError("--mixture: target value " + shown.str() + " is not a probability in [0, 1]");
+        }
+    return t;
+}
+
+/// A kind of policy the plan holds, and how many.
+struct Source {
+    std::string name;
+    std::size_t count = 0;
+};
+
+std::vector<Source> sourcesOf(const planner::Plan& plan) {
+    std::vector<Source> out;
+    if (!plan.weighted.empty()) out.push_back({"weights", plan.weighted.size()});
+    if (!plan.random.empty()) out.push_back({"random", plan.random.size()});
+    if (plan.front) out.push_back({"vertex", plan.front->vertices.size()});
+    return out;
+}
+
+void selectMixture(SelectedPolicy& sel, const std::string& targetText, bool memoryless) {
+    const planner::Plan& plan = sel.plan;
+    const planner::Front& front = *plan.front;
+    sel.target = parseTarget(targetText, plan.objectives.size());
+    const planner::Mixture mix = planner::mixtureFor(front, sel.target);
+    sel.source = "mixture";
+    sel.name = "mixture";
+    sel.mixtureVertices = mix.vertex;
+    sel.mixtureWeights = mix.weight;
+    sel.memoryless = memoryless;
+    sel.value = mix.value;
+    sel.outcomes.assign(plan.product.numClasses, 0.0);
+    for (std::size_t j = 0; j < mix.vertex.size(); ++j)
+        for (std::size_t c = 0; c < sel.outcomes.size(); ++c)
+            sel.outcomes[c] += mix.weight[j] * front.vertices[mix.vertex[j]].outcomes[c];
+    if (memoryless) {
+        sel.components.push_back(planner::stochasticPolicyFor(plan.product, front, mix));
+        sel.componentWeights = {1.0};
+    } else {
+        for (std::size_t v : mix.vertex) sel.components.push_back(front.vertices[v].policy);
+        sel.componentWeights = mix.weight;
+    }
+}
+
+void selectIndexed(SelectedPolicy& sel, std::size_t requested) {
+    const planner::Plan& plan = sel.plan;
+    const std::vector<Source> sources = sourcesOf(plan);
+    std::size_t total = 0;
+    std::string listing;
+    for (const Source& s : sources) {
+        total += s.count;
+        listing += (listing.empty() ? "" : ", ") + std::to_string(s.count) + " " + s.name;
+    }
+    if (requested == 0 && total != 1)
+        throw InputError("the plan has " + std::to_string(total) + " policies (" + listing +
+                         "): choose one with --policy K or a point with --mixture");
+    if (requested != 0 && sources.size() != 1)
+        throw InputError(
+            "--policy K indexes one kind of policy: give exactly one of --weights, --random, --front (the "
+            "plan has " +
+            listing + ")");
+    const Source& source = sources.front();
+    const std::size_t k = requested == 0 ? 1 : requested;
+    if (k > source.count)
+        throw InputError("--policy " + std::to_string(k) + ": the plan has only " + std::to_string(source.count) + " " +
+                         source.name + " policies");
+    sel.source = source.name;
+    sel.index = k;
+    sel.name = source.name + " " + std::to_string(k);
+    auto take = [&](const std::vector<double>& weights, const std::vector<double>& outcomes,
+                    const std::vector<double>& value, const planner::Policy& policy) {
+        sel.weights = weights;
+        sel.outcomes = outcomes;
+        sel.value = value;
+        sel.components = {policy};
+        sel.componentWeights = {1.0};
+    };
+    if (source.name == "vertex") {
+        const planner::FrontVertex& v = plan.front->vertices[k - 1];
+        take(v.weights, v.outcomes, v.value, v.policy);
+    } else {
+        const planner::WeightedResult& r = (source.name == "weights" ? plan.weighted : plan.random)[k - 1];
+        take(r.weights, r.outcomes, r.value, r.policy);
+    }
+}
+
+nlohmann::json perName(const std::vector<std::string>& names, const std::vector<double>& values) {
+    nlohmann::json j = nlohmann::json::object();
+    for (std::size_t i = 0; i < values.size(); ++i) j[names[i]] = values[i];
+    return j;
+}
+
+}  // namespace
+
+void addPolicySelectionOptions(CLI::App& cmd, PolicySelectionOptions& o) {
+    addPlanOptions(cmd, o.plan);
+    cmd.add_option("--policy", o.policy,
+                   "Run policy K (1-based, as numbered by plan) of the --weights, the --random ones or the --front "
+                   "vertices")
+        ->check(CLI::PositiveNumber);
+    cmd.add_option("--mixture", o.mixture,
+                   "Run a mixture of front vertices reaching the target values t1,...,tN (one per objective; "
+                   "computes the front)");
+    cmd.add_flag("--memoryless", o.memoryless,
+                 "With --mixture: play it as one stochastic memoryless policy with the same state-action "
+                 "frequencies instead of drawing a vertex policy per rollout");
+}
+
+SelectedPolicy selectPolicy(const LoadedModel& model, const PolicySelectionOptions& o,
+                            const planner::ProgressFn& progress) {
+    const bool mixture = !o.mixture.empty();
+    if (mixture && o.policy != 0) throw InputError("give either --policy or --mixture, not both");
+    if (o.memoryless && !mixture) throw InputError("--memoryless needs --mixture");
+    PlanOptions planOptions = o.plan;
+    planOptions.front |= mixture;
+    planner::PlanRequest request = makeRequest(planOptions, *model.pdfa);
+    request.productOptions.progress = progress;
+    request.frontOptions.progress = progress;
+    SelectedPolicy sel;
+    sel.plan = planner::makePlan(model.mdp(), *model.pdfa, request, model.mdpSeconds);
+    if (mixture)
+        selectMixture(sel, o.mixture, o.memoryless);
+    else
+        selectIndexed(sel, o.policy);
+    return sel;
+}
+
+sim::RolloutPolicy SelectedPolicy::rolloutPolicy() const {
+    std::vector<const planner::Policy*> policies;
+    for (const planner::Policy& p : components) policies.push_back(&p);
+    return sim::RolloutPolicy(plan.product, policies, componentWeights);
+}
+
+nlohmann::json SelectedPolicy::toJson(const planner::Pdfa& pdfa) const {
+    nlohmann::json j = {{"source", source},
+                        {"index", index},
+                        {"name", name},
+                        {"weights", weights},
+                        {"predicted_outcomes", perName(pdfa.classNames(), outcomes)},
+                        {"predicted_value", perName(plan.objectives.names, value)}};
+    if (source == "mixture") {
+        std::vector<std::size_t> numbers;
+        for (std::size_t v : mixtureVertices) numbers.push_back(v + 1);
+        j["mixture"] = {
+            {"target", target}, {"vertices", numbers}, {"weights", mixtureWeights}, {"memoryless", memoryless}};
+    }
+    return j;
+}
+
+}  // namespace poplar::cli

@@ -1,0 +1,58 @@
+#pragma once
+// Which single policy a command runs (simulate, validate, render): the plan options of `plan` (--weights,
+// --random K --seed S, --front) plus --policy K (1-based, as numbered in plan's table) and --mixture t1,...,tN (a
+// target point on the exact front, reached by a mixture of vertex policies).
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "model_source.h"
+#include "plan_options.h"
+#include "poplar/planner/plan.h"
+#include "poplar/planner/policy.h"
+#include "poplar/sim/rollout_policy.h"
+
+namespace poplar::cli {
+
+struct PolicySelectionOptions {
+    PlanOptions plan;
+    std::size_t policy = 0;   ///< --policy K, 1-based; 0 when not given
+    std::string mixture;      ///< --mixture t1,...,tN: one target value per objective
+    bool memoryless = false;  ///< --memoryless: play the mixture as one stochastic memoryless policy
+};
+
+/// Adds the plan options and --policy, --mixture, --memoryless to a subcommand.
+void addPolicySelectionOptions(CLI::App& cmd, PolicySelectionOptions& options);
+
+/// The chosen policy with its plan and the planner's prediction for it.
+struct SelectedPolicy {
+    planner::Plan plan;
+    std::string source;            ///< "weights", "random", "vertex" or "mixture"
+    std::size_t index = 0;         ///< 1-based within its source (0 for a mixture)
+    std::string name;              ///< e.g. "weights 1", "random 3", "vertex 7", "mixture"
+    std::vector<double> weights;   ///< the weight vector it was solved for (empty for a mixture)
+    std::vector<double> outcomes;  ///< predicted probability of each class
+    std::vector<double> value;     ///< predicted V_i per objective
+    // A mixture: its target, its vertices (0-based into plan.front->vertices) and their weights.
+    std::vector<double> target;
+    std::vector<std::size_t> mixtureVertices;
+    std::vector<double> mixtureWeights;
+    bool memoryless = false;
+    /// The policies played: one, or the mixture's components (a rollout draws one with componentWeights).
+    std::vector<planner::Policy> components;
+    std::vector<double> componentWeights;
+
+    /// The compiled rollout policy on plan.product.
+    sim::RolloutPolicy rolloutPolicy() const;
+    /// JSON description: source, index, name, weights, predicted outcomes and value, and for a mixture its
+    /// target, vertices (1-based, as numbered by plan) and weights.
+    nlohmann::json toJson(const planner::Pdfa& pdfa) const;
+};
+
+/// Plans per the options and picks one policy. Throws InputError when the options name no single policy (e.g.
+/// --front without --policy or --mixture, or K out of range).
+SelectedPolicy selectPolicy(const LoadedModel& model, const PolicySelectionOptions& options,
+                            const planner::ProgressFn& progress = {});
+
+}  // namespace poplar::cli

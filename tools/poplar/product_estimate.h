@@ -1,0 +1,34 @@
+#pragma once
+// What building a product will allocate, estimated from the MDP and PDFA sizes before it is built (plan, export).
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "poplar/planner/labeled_mdp.h"
+#include "poplar/planner/pdfa.h"
+
+namespace poplar::cli {
+
+/// Upper bounds for the product of an MDP with |S| states and a PDFA with |Q| states: at most
+/// min(|S| * |Q|, maxStates) states; choices and transitions are |Q| times the MDP's, scaled down by the same
+/// fraction when maxStates caps the states.
+struct ProductEstimate {
+    std::uint64_t pairs = 0;  ///< |S| * |Q|: the dense (s, q) -> product state index, 4 bytes each
+    std::uint64_t states = 0, rows = 0, transitions = 0;
+    /// 4 per pair + 16 per state (its MDP and PDFA state, goal class and row offset) + 8 per choice (row offset
+    /// and action) + 12 per transition (successor and probability).
+    std::uint64_t bytes() const { return 4 * pairs + 16 * states + 8 * rows + 12 * transitions; }
+};
+
+ProductEstimate estimateProduct(const planner::LabeledMdp& mdp, const planner::Pdfa& pdfa, std::size_t maxStates);
+
+/// One line for verbose mode: the bounds and the bytes in MiB.
+std::string describe(const ProductEstimate& estimate);
+
+/// Before a product is built: prints describe(estimate) when `verbose`, and throws LimitError when the dense index
+/// alone, which the build allocates in full, exceeds the machine's physical memory (the build would otherwise end
+/// in std::bad_alloc or be killed).
+void announceProduct(const planner::LabeledMdp& mdp, const planner::Pdfa& pdfa, std::size_t maxStates, bool verbose);
+
+}  // namespace poplar::cli

@@ -1,0 +1,96 @@
+// poplar regress [DIR|FILE...]: the scenario regression suite. Runs the `expect:` section of every scenario file
+// (default: the folder scenarios/), prints a table (scenario, check, expected, got, verdict), writes --junit FILE
+// and --json FILE, and exits with 1 when a check failed. --update rewrites the expectations that no longer hold
+// from the run (docs/regression.md).
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "command.h"
+#include "exit_codes.h"
+#include "poplar/eval/regression.h"
+#include "poplar/eval/regression_report.h"
+#include "poplar/eval/regression_update.h"
+#include "poplar/planner/atomic_file.h"
+
+namespace poplar::cli {
+
+namespace {
+
+struct RegressOptions {
+    std::vector<std::string> paths;
+    std::string junit, json;
+    bool update = false;
+    int threads = 0;  // 0: one per core
+};
+
+void writeOutput(const std::string& file, const std::string& content) {
+    const std::filesystem::path path(file);
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    planner::writeFileAtomically(path, content);
+    std::printf("wrote %s\n", file.c_str());
+}
+
+/// Rewrites the case's file when some expectation changed; prints the changes.
+void update(const eval::RegressionCase& c, const eval::Observed& observed) {
+    const eval::ExpectationsUpdate u = eval::updateExpectations(c, observed);
+    if (u.changes.empty()) {
+        std::printf("  %s: every expectation holds; nothing to update\n", c.file.c_str());
+        return;
+    }
+    const std::string text =
+        eval::withExpectSection(c.text, c.file, eval::renderExpectSection(u.expectations, c.pdfa.classNames()));
+    eval::parseExpectations(text, c.file, c.pdfa);  // the rewritten section must read back
+    planner::writeFileAtomically(c.file, text);
+    std::printf("  updated %s (%zu change%s):\n", c.file.c_str(), u.changes.size(), u.changes.size() == 1 ? "" : "s");
+    for (const eval::ExpectationChange& ch : u.changes)
+        std::printf("    %s: %s -> %s\n", ch.key.c_str(), ch.before.c_str(), ch.after.c_str());
+}
+
+void run(const RegressOptions& o) {
+    const std::vector<std::string> files =
+        eval::regressionFiles(o.paths.empty() ? std::vector<std::string>{"scenarios"} : o.paths);
+    // Every file and every expectation is read before anything runs, so that bad input fails fast.
+    std::vector<eval::RegressionCase> cases;
+    for (const std::string& file : files) cases.push_back(eval::loadRegressionCase(file));
+
+    eval::RegressionOptions ro;
+    ro.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<eval::ScenarioReport> reports;
+    for (const eval::RegressionCase& c : cases) {
+        const eval::Observed observed = eval::observe(c, ro);
+        reports.push_back(eval::compare(c, observed));
+        const eval::ScenarioReport& r = reports.back();
+        std::printf("%s (%s): %zu checks, %zu failed, %.1f s\n", r.scenario.c_str(), r.file.c_str(), r.checks.size(),
+                    r.failures(), r.seconds);
+        std::fflush(stdout);
+        if (o.update) update(c, observed);
+    }
+    std::printf("\n%s", eval::regressionTable(reports).c_str());
+    if (!o.junit.empty()) writeOutput(o.junit, eval::regressionJunit(reports));
+    if (!o.json.empty()) writeOutput(o.json, eval::regressionJson(reports).dump(2) + "\n");
+    const bool failed = std::any_of(reports.begin(), reports.end(), [](const auto& r) { return r.failures() > 0; });
+    if (failed && !o.update) throw VerdictFailed();
+}
+
+}  // namespace
+
+void registerRegress(CLI::App& app, const GlobalOptions& /*global*/) {
+    auto options = std::make_shared<RegressOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "regress", "Run the expectations of scenario files (default: the folder scenarios/) and report failures");
+    cmd->add_option("paths", options->paths,
+                    "Scenario files, or folders whose YAML files with a top-level `garden` key are run");
+    cmd->add_option("--junit", options->junit, "Also write the results as JUnit XML to this file");
+    cmd->add_option("--json", options->json, "Also write the results as JSON to this file");
+    cmd->add_flag("--update", options->update,
+                  "Rewrite the expectations that no longer hold from this run (deliberate changes); exit 0");
+    cmd->add_option("--threads", options->threads, "Threads (default: one per core); results do not depend on it")
+        ->check(CLI::Range(1, 1024));
+    cmd->callback([options] { run(*options); });
+}
+
+}  // namespace poplar::cli

@@ -1,0 +1,277 @@
+// poplar validate: plans, runs N rollouts of each selected policy (the Box2D garden or the product MDP), compares
+// the outcome frequencies with the planner's predictions (intervals, goodness of fit, Holm across policies) and
+// writes DIR/report.{json,csv,md} and one chart per policy (DIR/charts/). Exit code 1 when any policy fails.
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "command.h"
+#include "distributed.h"
+#include "exit_codes.h"
+#include "model_source.h"
+#include "output_dir.h"
+#include "policy_selection.h"
+#include "poplar/eval/acceptance_band.h"
+#include "poplar/eval/report.h"
+#include "poplar/eval/rollout_tally.h"
+#include "poplar/eval/sample_size.h"
+#include "poplar/eval/validation.h"
+#include "poplar/planner/errors.h"
+#include "poplar/plot/bar_chart.h"
+#include "poplar/render/image.h"
+#include "poplar/sim/executor.h"
+#include "poplar/sim/model_sampler.h"
+#include "progress_bar.h"
+
+namespace poplar::cli {
+
+namespace {
+
+constexpr std::uint64_t kDefaultRollouts = 10'000;
+
+struct ValidateOptions {
+    ModelOptions model;
+    PolicySelectionOptions selection;
+    std::optional<std::uint64_t> rollouts;
+    std::optional<double> epsilon, delta;  // sample size from the Okamoto/Hoeffding bound
+    std::optional<std::uint64_t> rolloutSeed;
+    std::string engine = "physics";
+    int threads = 0;  // 0: one per core
+    double alpha = 0.01;
+    double level = 0.95;
+    std::string interval = "wilson";
+    std::string out;
+};
+
+/// One policy to validate: the planner's prediction and the policies a rollout plays (a mixture draws one).
+struct Candidate {
+    eval::PolicyPrediction prediction;
+    std::vector<const planner::Policy*> components;
+    std::vector<double> componentWeights;
+};
+
+/// The plan and the policies to validate: all of the plan's policies, or the one --policy / --mixture selects.
+/// Candidates point into the plan, so a selection is filled in place and never moved.
+struct Selection {
+    std::optional<SelectedPolicy> single;  // owns the plan when one policy was selected
+    std::optional<planner::Plan> all;      // owns it otherwise
+    std::vector<Candidate> candidates;
+
+    Selection() = default;
+    Selection(const Selection&) = delete;
+    Selection& operator=(const Selection&) = delete;
+    const planner::Plan& plan() const { return single ? single->plan : *all; }
+};
+
+void select(Selection& s, const LoadedModel& model, const PolicySelectionOptions& o,
+            const planner::ProgressFn& progress) {
+    if (o.policy != 0 || !o.mixture.empty()) {
+        s.single.emplace(selectPolicy(model, o, progress));
+        const SelectedPolicy& p = *s.single;
+        Candidate c{{p.name, p.weights, p.outcomes, p.value}, {}, p.componentWeights};
+        for (const planner::Policy& component : p.components) c.components.push_back(&component);
+        s.candidates.push_back(std::move(c));
+        return;
+    }
+    planner::PlanRequest request = makeRequest(o.plan, *model.pdfa);
+    request.productOptions.progress = progress;
+    request.frontOptions.progress = progress;
+    s.all.emplace(planner::makePlan(model.mdp(), *model.pdfa, request, model.mdpSeconds));
+    const planner::Plan& plan = *s.all;
+    const auto add = [&](const std::string& source, std::size_t k, const planner::WeightedResult& r) {
+        s.candidates.push_back(
+            {{source + " " + std::to_string(k + 1), r.weights, r.outcomes, r.value}, {&r.policy}, {1.0}});
+    };
+    for (std::size_t k = 0; k < plan.weighted.size(); ++k) add("weights", k, plan.weighted[k]);
+    for (std::size_t k = 0; k < plan.random.size(); ++k) add("random", k, plan.random[k]);
+    if (plan.front)
+        for (std::size_t k = 0; k < plan.front->vertices.size(); ++k) {
+            const planner::FrontVertex& v = plan.front->vertices[k];
+            s.candidates.push_back(
+                {{"vertex " + std::to_string(k + 1), v.weights, v.outcomes, v.value}, {&v.policy}, {1.0}});
+        }
+}
+
+std::uint64_t rolloutCount(const ValidateOptions& o, std::size_t classes) {
+    if (o.rollouts && o.epsilon) throw InputError("give either --rollouts or --epsilon/--delta, not both");
+    if (o.epsilon.has_value() != o.delta.has_value()) throw InputError("--epsilon and --delta go together");
+    if (o.epsilon) return eval::simultaneousSampleSize(*o.epsilon, *o.delta, classes);
+    return o.rollouts.value_or(kDefaultRollouts);
+}
+
+/// "vertex 7" -> "vertex-7": a file name for the policy's chart.
+std::string slug(const std::string& name) {
+    std::string out;
+    for (char ch : name) out += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '-';
+    return out;
+}
+
+/// Per class: the predicted probability with the acceptance band of the empirical frequency under the prediction
+/// (at the interval's level), and the empirical frequency with its confidence interval.
+plot::BarChart chartOf(const eval::PolicyValidation& v, const eval::ValidationOptions& options,
+                       const std::string& scenario) {
+    plot::BarChart chart;
+    char title[160];
+    std::snprintf(title, sizeof title, "%s, %s: %s (p = %.3g)", scenario.c_str(), v.prediction.name.c_str(),
+                  eval::toString(v.verdict), v.gof.pValue);
+    chart.title = title;
+    chart.yLabel = "probability of the class";
+    const double n = static_cast<double>(std::max<std::uint64_t>(v.completed, 1));
+    for (const eval::ProportionCheck& c : v.classes) {
+        const eval::CountBand band =
+            eval::binomialAcceptanceBand(v.completed, std::clamp(c.predicted, 0.0, 1.0), options.level);
+        chart.groups.push_back({c.name, c.predicted, c.empirical,
+                                plot::Interval{static_cast<double>(band.lo) / n, static_cast<double>(band.hi) / n},
+                                plot::Interval{c.interval.lower, c.interval.upper}});
+    }
+    char legend[64];
+    std::snprintf(legend, sizeof legend, "empirical (%g %% interval)", 100 * options.level);
+    chart.empiricalLabel = legend;
+    std::snprintf(legend, sizeof legend, "predicted (%g %% band)", 100 * options.level);
+    chart.predictedLabel = legend;
+    return chart;
+}
+
+void printSummary(const eval::ValidationResult& r) {
+    std::printf("\n%-4s %-14s %-18s %12s %12s %s\n", "#", "policy", "test", "p", "Holm p", "verdict");
+    for (std::size_t k = 0; k < r.policies.size(); ++k) {
+        const eval::PolicyValidation& v = r.policies[k];
+        std::printf("%-4zu %-14s %-18s %12.4g %12.4g %s\n", k + 1, v.prediction.name.c_str(),
+                    eval::toString(v.gof.method), v.gof.pValue, v.adjustedPValue, eval::toString(v.verdict));
+        for (const std::string& reason : v.reasons) std::printf("     %s\n", reason.c_str());
+    }
+    std::printf("\nverdict: %s (%zu of %zu policies failed)\n", eval::toString(r.verdict), r.failures(),
+                r.policies.size());
+}
+
+void run(const ValidateOptions& o, const GlobalOptions& global) {
+    const Job& job = *global.job;
+    const auto outputFolder = [&](const LoadedModel& m) {
+        return o.out.empty() ? defaultOutputDir(m.name()) / "validation" : std::filesystem::path(o.out);
+    };
+    const LoadedModel model = job.rootFirst([&] {
+        LoadedModel m = loadModel(o.model);
+        if (job.isRoot()) checkOutputDir(outputFolder(m));  // refuse a bad --out before the long work
+        return m;
+    });
+    if (o.engine == "physics" && !model.garden)
+        throw InputError("--engine physics needs a garden scenario (PRISM models can only use --engine model)");
+    const std::uint64_t rollouts = rolloutCount(o, model.pdfa->numClasses());
+    Selection selection;
+    {
+        ProgressBar bar("plan", global.quiet);
+        select(selection, model, o.selection, bar.callback());
+    }
+    const planner::Plan& plan = selection.plan();
+    const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const std::uint64_t seed = o.rolloutSeed.value_or(o.selection.plan.seed);
+    if (job.isRoot())
+        std::printf("product: %u states, %zu transitions; %zu polic%s x %llu %s rollouts (seed %llu, %d threads)\n",
+                    plan.product.model.numStates(), plan.product.model.numTransitions(), selection.candidates.size(),
+                    selection.candidates.size() == 1 ? "y" : "ies", static_cast<unsigned long long>(rollouts),
+                    o.engine.c_str(), static_cast<unsigned long long>(seed), threads);
+
+    std::vector<eval::PolicyPrediction> predictions;
+    std::vector<eval::RolloutTally> tallies;
+    double seconds = 0;
+    {
+        ProgressBar bar("rollouts", global.quiet);
+        const RolloutRange share = job.share(rollouts);  // this rank's rollouts of each policy
+        const std::size_t total = selection.candidates.size() * share.count;
+        for (const Candidate& c : selection.candidates) {
+            const sim::RolloutPolicy policy(plan.product, c.components, c.componentWeights);
+            std::unique_ptr<sim::RolloutEngine> engine;
+            if (o.engine == "physics")
+                engine = std::make_unique<sim::PhysicsExecutor>(*model.scenario, *model.garden, plan.product,
+                                                                *model.pdfa, policy);
+            else
+                engine = std::make_unique<sim::ModelSampler>(plan.product, policy);
+            sim::RolloutOptions ro;
+            ro.seed = seed;
+            ro.first = share.first;
+            ro.rollouts = share.count;
+            ro.threads = threads;
+            const std::size_t before = predictions.size() * share.count;
+            ro.progress = [&bar, before, total](std::size_t done, std::size_t) { bar.update(before + done, total); };
+            eval::TalliedRun run = eval::runAndTally(*engine, plan.objectives, ro);
+            job.reduce(run, seed);
+            seconds += run.seconds;
+            predictions.push_back(c.prediction);
+            tallies.push_back(std::move(run.tally));
+        }
+    }
+    if (!job.isRoot()) return;  // rank 0 validates the totals and writes the reports
+
+    eval::ValidationOptions vo;
+    vo.alpha = o.alpha;
+    vo.level = o.level;
+    vo.interval = o.interval == "wilson" ? eval::IntervalMethod::Wilson : eval::IntervalMethod::ClopperPearson;
+    vo.gof.seed = seed;
+    const eval::ValidationResult result =
+        eval::validate(model.pdfa->classNames(), plan.objectives, predictions, tallies, vo);
+    std::printf("rollouts took %.1f s (%.0f per second)\n", seconds,
+                seconds > 0 ? double(rollouts * predictions.size()) / seconds : 0.0);
+    printSummary(result);
+
+    eval::ReportContext context;
+    context.scenario = model.name();
+    context.scenarioFile = model.scenario ? model.scenario->sourceFile : o.model.tra;
+    context.engine = o.engine;
+    context.seed = seed;
+    context.rolloutsPerPolicy = rollouts;
+    context.epsilon = o.epsilon;
+    context.delta = o.delta;
+    context.threads = threads;
+    context.seconds = seconds;
+    const std::filesystem::path dir = outputFolder(model);
+    prepareOutputDir(dir);
+    eval::writeReports(dir, result, context);
+    std::filesystem::create_directories(dir / "charts");
+    for (const eval::PolicyValidation& v : result.policies)
+        render::writePng(dir / "charts" / (slug(v.prediction.name) + ".png"),
+                         plot::drawBarChart(chartOf(v, vo, model.name())));
+    std::printf("\nwrote %s/report.{json,csv,md} and %zu chart%s in %s/charts\n", dir.string().c_str(),
+                result.policies.size(), result.policies.size() == 1 ? "" : "s", dir.string().c_str());
+    if (result.verdict == eval::Verdict::Fail) throw VerdictFailed();
+}
+
+}  // namespace
+
+void registerValidate(CLI::App& app, const GlobalOptions& global) {
+    auto options = std::make_shared<ValidateOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "validate", "Run rollouts of planned policies and test the outcome frequencies against the plan");
+    addModelOptions(*cmd, options->model);
+    addPolicySelectionOptions(*cmd, options->selection);
+    // Here --epsilon is the accuracy of the estimates; the front's tolerance moves to --front-epsilon.
+    cmd->remove_option(cmd->get_option("--epsilon"));
+    cmd->add_option("--front-epsilon", options->selection.plan.epsilon,
+                    "Front: stop when no weight improves by more than this (plan's --epsilon)")
+        ->check(CLI::Range(0.0, 1.0));
+    cmd->add_option("--rollouts", options->rollouts, "Rollouts per policy (default 10000)")
+        ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}));
+    cmd->add_option("--epsilon", options->epsilon,
+                    "Instead of --rollouts: enough rollouts for every class frequency to be within this of its "
+                    "probability at once, with probability 1 - delta (Okamoto/Hoeffding)")
+        ->check(CLI::Range(1e-6, 0.5));
+    cmd->add_option("--delta", options->delta, "With --epsilon: the risk delta")->check(CLI::Range(1e-12, 0.5));
+    cmd->add_option("--rollout-seed", options->rolloutSeed,
+                    "Seed of the rollouts (default: --seed); rollout i uses the random stream (seed, i)");
+    cmd->add_option("--engine", options->engine, "physics (the Box2D garden) or model (the product MDP)")
+        ->check(CLI::IsMember({"physics", "model"}));
+    cmd->add_option("--threads", options->threads, "Threads (default: one per core)")->check(CLI::Range(1, 1024));
+    cmd->add_option("--alpha", options->alpha, "Family-wise error rate of the verdicts (Holm over the policies)")
+        ->check(CLI::Range(1e-12, 0.5));
+    cmd->add_option("--interval", options->interval, "Confidence intervals: wilson or clopper-pearson")
+        ->check(CLI::IsMember({"wilson", "clopper-pearson"}));
+    cmd->add_option("--level", options->level, "Confidence level of the intervals")->check(CLI::Range(0.5, 0.9999));
+    cmd->add_option("--out", options->out, "Output folder (default out/<scenario name>/validation)");
+    cmd->callback([options, &global] { run(*options, global); });
+}
+
+}  // namespace poplar::cli
