@@ -13,10 +13,9 @@ namespace {
 template <std::size_t K>
 LaneSweepResult run(const Product& p, const std::vector<StateId>& order,
                     const std::vector<std::vector<double>>& rewards, const std::vector<LaneMask>* allowed,
-                    std::vector<LaneMask>* optimal, double tol, bool outcomes) {
+                    std::vector<LaneMask>* optimal, double tol) {
     const SparseModel& m = p.model;
     const std::size_t n = m.numStates();
-    const std::size_t nc = p.numClasses;
     const std::size_t lanes = rewards.size();
     constexpr double kNone = -std::numeric_limits<double>::infinity();
     const auto* col = m.column().data();
@@ -25,7 +24,6 @@ LaneSweepResult run(const Product& p, const std::vector<StateId>& order,
 
     std::vector<double> value(n * K, 0.0);
     std::vector<RowId> choice(n * K, 0);
-    std::vector<double> dist(outcomes ? n * K * nc : 0, 0.0);
     if (optimal) optimal->assign(m.numRows(), 0);
     std::vector<double> q;
     for (auto it = order.rbegin(); it != order.rend(); ++it) {
@@ -34,8 +32,6 @@ LaneSweepResult run(const Product& p, const std::vector<StateId>& order,
         if (p.isGoal(s)) {
             const std::uint32_t c = p.goalClass[s];
             for (std::size_t k = 0; k < K; ++k) vs[k] = rewards[std::min(k, lanes - 1)][c];
-            if (outcomes)
-                for (std::size_t k = 0; k < K; ++k) dist[(std::size_t(s) * K + k) * nc + c] = 1.0;
             continue;
         }
         const RowId begin = m.rowBegin(s), end = m.rowEnd(s);
@@ -70,25 +66,12 @@ LaneSweepResult run(const Product& p, const std::vector<StateId>& order,
                     if (q[std::size_t(r - begin) * K + k] >= best[k] - tol) mask |= LaneMask(1u << k);
                 (*optimal)[r] = mask;
             }
-        if (outcomes)
-            for (std::size_t k = 0; k < K; ++k) {
-                double* d = &dist[(std::size_t(s) * K + k) * nc];
-                for (auto e = rowStart[cs[k]]; e < rowStart[cs[k] + 1]; ++e) {
-                    const double* dt = &dist[(std::size_t(col[e]) * K + k) * nc];
-                    for (std::size_t c = 0; c < nc; ++c) d[c] += prob[e] * dt[c];
-                }
-            }
     }
     LaneSweepResult out;
-    const StateId x0 = m.initial();
     for (std::size_t k = 0; k < lanes; ++k) {
         std::vector<RowId> ck(n);
         for (std::size_t s = 0; s < n; ++s) ck[s] = choice[s * K + k];
         out.choice.push_back(std::move(ck));
-        if (outcomes) {
-            const double* d = &dist[(std::size_t(x0) * K + k) * nc];
-            out.outcomes.emplace_back(d, d + nc);
-        }
     }
     return out;
 }
@@ -97,11 +80,32 @@ LaneSweepResult run(const Product& p, const std::vector<StateId>& order,
 
 LaneSweepResult laneSweep(const Product& product, const std::vector<StateId>& order,
                           const std::vector<std::vector<double>>& rewards, const std::vector<LaneMask>* allowed,
-                          std::vector<LaneMask>* optimal, double tol, bool outcomes) {
+                          std::vector<LaneMask>* optimal, double tol) {
     POPLAR_ASSERT(!rewards.empty() && rewards.size() <= kMaxLanes, "1 to 8 lanes");
-    if (rewards.size() == 1) return run<1>(product, order, rewards, allowed, optimal, tol, outcomes);
-    if (rewards.size() <= 4) return run<4>(product, order, rewards, allowed, optimal, tol, outcomes);
-    return run<8>(product, order, rewards, allowed, optimal, tol, outcomes);
+    if (rewards.size() == 1) return run<1>(product, order, rewards, allowed, optimal, tol);
+    if (rewards.size() <= 4) return run<4>(product, order, rewards, allowed, optimal, tol);
+    return run<8>(product, order, rewards, allowed, optimal, tol);
+}
+
+std::vector<double> forwardOutcomes(const Product& product, const std::vector<StateId>& order,
+                                    const std::vector<RowId>& choice) {
+    const SparseModel& m = product.model;
+    std::vector<double> mass(m.numStates(), 0.0);
+    std::vector<double> outcomes(product.numClasses, 0.0);
+    mass[m.initial()] = 1.0;
+    const auto* col = m.column().data();
+    const auto* prob = m.prob().data();
+    const auto* rowStart = m.rowStart().data();
+    for (const StateId s : order) {  // every predecessor of s comes before s
+        const double ms = mass[s];
+        if (ms == 0.0) continue;
+        if (product.isGoal(s)) {
+            outcomes[product.goalClass[s]] += ms;
+            continue;
+        }
+        for (auto e = rowStart[choice[s]]; e < rowStart[choice[s] + 1]; ++e) mass[col[e]] += ms * prob[e];
+    }
+    return outcomes;
 }
 
 }  // namespace poplar::planner::detail

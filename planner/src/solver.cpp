@@ -181,14 +181,8 @@ void WeightedSolver::solveAcyclic(const std::vector<std::vector<double>>& weight
         if (needsTiePass(weights[k])) tieLanes.push_back(k - begin);
     }
     std::vector<detail::LaneMask> optimal;
-    detail::LaneSweepResult first =
-        detail::laneSweep(product_, *order_, rewards, nullptr, tieLanes.empty() ? nullptr : &optimal,
-                          options_.tieTolerance, tieLanes.size() < rewards.size());
-    for (std::size_t k = begin; k < end; ++k) {
-        out[k].weights = weights[k];
-        out[k].policy = Policy::deterministic(product_.model, std::move(first.choice[k - begin]));
-        if (!first.outcomes.empty()) out[k].outcomes = std::move(first.outcomes[k - begin]);
-    }
+    detail::LaneSweepResult first = detail::laneSweep(product_, *order_, rewards, nullptr,
+                                                      tieLanes.empty() ? nullptr : &optimal, options_.tieTolerance);
     if (!tieLanes.empty()) {
         // Among the optimal rows of each tie lane, maximise the sum of all objectives (every weight 1).
         const std::vector<double> secondary =
@@ -199,16 +193,16 @@ void WeightedSolver::solveAcyclic(const std::vector<std::vector<double>>& weight
                 if ((optimal[r] >> tieLanes[j]) & 1u) allowed[r] |= detail::LaneMask(1u << j);
         detail::LaneSweepResult second =
             detail::laneSweep(product_, *order_, std::vector<std::vector<double>>(tieLanes.size(), secondary), &allowed,
-                              nullptr, options_.tieTolerance, true);
-        for (std::size_t j = 0; j < tieLanes.size(); ++j) {
-            WeightedResult& res = out[begin + tieLanes[j]];
-            res.policy = Policy::deterministic(product_.model, std::move(second.choice[j]));
-            res.outcomes = std::move(second.outcomes[j]);
-        }
+                              nullptr, options_.tieTolerance);
+        for (std::size_t j = 0; j < tieLanes.size(); ++j) first.choice[tieLanes[j]] = std::move(second.choice[j]);
     }
     for (std::size_t k = begin; k < end; ++k) {
-        out[k].value = objectives_.valueOf(out[k].outcomes);
-        finish(out[k]);
+        WeightedResult& res = out[k];
+        res.weights = weights[k];
+        res.outcomes = detail::forwardOutcomes(product_, *order_, first.choice[k - begin]);
+        res.policy = Policy::deterministic(product_.model, std::move(first.choice[k - begin]));
+        res.value = objectives_.valueOf(res.outcomes);
+        finish(res);
     }
 }
 
