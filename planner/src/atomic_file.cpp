@@ -5,9 +5,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "poplar/planner/errors.h"
@@ -31,19 +33,36 @@ bool syncPath(const std::filesystem::path& p, int flags) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
-    const std::filesystem::path dir = target_.has_parent_path() ? target_.parent_path() : ".";
-    // A hidden sibling "<dir>/.<name>.tmp.XXXXXX": same folder, hence same file system, so rename() is atomic.
-    std::string pattern = (dir / ("." + target_.filename().string() + ".tmp.XXXXXX")).string();
+std::filesystem::path createTemporaryNextTo(const std::filesystem::path& target, bool keepExtension) {
+    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
+    const std::string suffix = keepExtension ? target.extension().string() : "";
+    const std::string name = keepExtension ? target.stem().string() : target.filename().string();
+    std::string pattern = (dir / ("." + name + ".tmp.XXXXXX" + suffix)).string();
     std::vector<char> buffer(pattern.begin(), pattern.end());
     buffer.push_back('\0');
-    const int fd = ::mkstemp(buffer.data());
+    const int fd = ::mkstemps(buffer.data(), static_cast<int>(suffix.size()));
     if (fd < 0)
-        throw InputError(SourceLocation{target_.string(), 0, ""},
+        throw InputError(SourceLocation{target.string(), 0, ""},
                          "cannot create a temporary file in '" + dir.string() + "': " + errnoText());
-    temp_ = buffer.data();
     ::fchmod(fd, 0644);  // mkstemp creates 0600; outputs are ordinary readable files
     ::close(fd);
+    return buffer.data();
+}
+
+void replaceWithTemporary(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+    const auto fail = [&](const std::string& problem) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw InputError(SourceLocation{target.string(), 0, ""}, problem);
+    };
+    if (!syncPath(temporary, O_RDONLY)) fail("fsync failed: " + errnoText());
+    if (::rename(temporary.c_str(), target.c_str()) != 0) fail("cannot replace the file: " + errnoText());
+    // Make the rename itself durable; a failure here no longer affects the content, so it is not an error.
+    syncPath(target.has_parent_path() ? target.parent_path() : ".", O_RDONLY | O_DIRECTORY);
+}
+
+AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+    temp_ = createTemporaryNextTo(target_);
     out_.open(temp_, std::ios::binary | std::ios::trunc);
     if (!out_) fail("cannot open the temporary file '" + temp_.string() + "'");
 }
@@ -69,11 +88,7 @@ void AtomicFile::commit() {
     if (!out_) fail("writing failed (disk full?)");
     out_.close();
     if (out_.fail()) fail("closing the temporary file failed");
-    if (!syncPath(temp_, O_RDONLY)) fail("fsync failed: " + errnoText());
-    if (::rename(temp_.c_str(), target_.c_str()) != 0) fail("cannot replace the file: " + errnoText());
-    temp_.clear();
-    // Make the rename itself durable; a failure here no longer affects the content, so it is not an error.
-    syncPath(target_.has_parent_path() ? target_.parent_path() : ".", O_RDONLY | O_DIRECTORY);
+    replaceWithTemporary(std::exchange(temp_, {}), target_);
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {

@@ -618,4 +618,19 @@ TEST_CASE("Atomic writes replace the target completely or not at all", "[prism][
     CHECK_THROWS_WITH(exportPrism(mdp, dir.path() / "missing", "m"), Catch::Contains("missing"));
     CHECK_THROWS_AS(exportDrn(mdp, dir.path() / "missing" / "m.drn"), InputError);
     CHECK(dir.entries() == std::vector<std::string>{"busy", "out.txt"});
+
+    // A temporary that keeps the extension (for writers that choose their format by it), replaced by hand.
+    const fs::path video = dir.path() / "clip.mp4";
+    const fs::path part = createTemporaryNextTo(video, true);
+    CHECK(part.parent_path() == dir.path());
+    CHECK(part.extension() == ".mp4");
+    CHECK(part.filename().string().rfind(".clip.tmp.", 0) == 0);
+    { std::ofstream(part) << "frames"; }
+    replaceWithTemporary(part, video);
+    CHECK(readAll(video) == "frames");
+    CHECK((fs::status(video).permissions() & fs::perms::others_read) != fs::perms::none);  // 0644, not 0600
+    CHECK(dir.entries() == std::vector<std::string>{"busy", "clip.mp4", "out.txt"});
+    const fs::path stray = createTemporaryNextTo(dir.path() / "busy", true);
+    CHECK_THROWS_WITH(replaceWithTemporary(stray, dir.path() / "busy"), Catch::Contains("cannot replace"));
+    CHECK(!fs::exists(stray));
 }

@@ -1,16 +1,12 @@
 #include "poplar/render/video_writer.h"
 
-#include <stdlib.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstring>
 #include <opencv2/videoio.hpp>
-#include <vector>
+#include <utility>
 
 #include "cv_image.h"
+#include "poplar/planner/atomic_file.h"
 #include "poplar/planner/errors.h"
 
 namespace poplar::render {
@@ -25,22 +21,6 @@ std::string codecFor(std::string extension) {
     if (extension == ".avi") return "MJPG";
     if (extension == ".webm") return "VP90";
     return "";
-}
-
-/// A new empty hidden file "<dir>/.<stem>.tmp.XXXXXX<ext>" next to `target`: the video is written there and renamed
-/// over the target when complete. It keeps the target's extension, from which FFMPEG picks the container.
-std::filesystem::path temporaryFor(const std::filesystem::path& target) {
-    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
-    const std::string extension = target.extension().string();
-    std::string pattern = (dir / ("." + target.stem().string() + ".tmp.XXXXXX" + extension)).string();
-    std::vector<char> buffer(pattern.begin(), pattern.end());
-    buffer.push_back('\0');
-    const int fd = ::mkstemps(buffer.data(), static_cast<int>(extension.size()));
-    if (fd < 0)
-        throw InputError(SourceLocation{target.string(), 0, "--out"},
-                         "cannot create a temporary file in '" + dir.string() + "': " + std::strerror(errno));
-    ::close(fd);
-    return buffer.data();
 }
 
 bool open(cv::VideoWriter& writer, const std::filesystem::path& path, const std::string& codec, double fps,
@@ -88,7 +68,7 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
     impl_->size = {width, height};
     impl_->codec = options.fourcc.empty() ? natural : options.fourcc;
     impl_->path = path;
-    impl_->temporary = temporaryFor(path);
+    impl_->temporary = planner::createTemporaryNextTo(path, true);
     if (open(impl_->writer, impl_->temporary, impl_->codec, options.fps, impl_->size)) return;
     removeQuietly(impl_->temporary);
 
@@ -98,7 +78,7 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
                      " is not available; writing Motion JPEG to " + fallback.string() + " instead";
     impl_->codec = "MJPG";
     impl_->path = fallback;
-    impl_->temporary = temporaryFor(fallback);
+    impl_->temporary = planner::createTemporaryNextTo(fallback, true);
     if (!open(impl_->writer, impl_->temporary, impl_->codec, options.fps, impl_->size)) {
         removeQuietly(impl_->temporary);
         throw InputError(where, "cannot open a video writer (not even Motion JPEG .avi at " + fallback.string() + ")");
@@ -125,16 +105,9 @@ std::size_t VideoWriter::frames() const { return impl_->frames; }
 void VideoWriter::close() {
     POPLAR_ASSERT(!impl_->temporary.empty(), "video closed twice");
     impl_->writer.release();
-    std::error_code error;
-    std::filesystem::rename(impl_->temporary, impl_->path, error);
-    if (error) {
-        removeQuietly(impl_->temporary);
-        impl_->temporary.clear();
-        throw InputError(SourceLocation{impl_->path.string(), 0, "--out"},
-                         "cannot replace the file: " + error.message());
-    }
-    impl_->temporary.clear();
+    planner::replaceWithTemporary(std::exchange(impl_->temporary, {}), impl_->path);
 }
+
 const std::filesystem::path& VideoWriter::path() const { return impl_->path; }
 const std::string& VideoWriter::codec() const { return impl_->codec; }
 const std::string& VideoWriter::warning() const { return impl_->warning; }

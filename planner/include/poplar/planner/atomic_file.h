@@ -37,6 +37,16 @@ class AtomicFile {
     std::ofstream out_;
 };
 
+/// Creates a new empty hidden file next to `target`, in the same folder (hence on the same file system, so that a
+/// rename over the target is atomic), readable like any output (0644): ".<name>.tmp.XXXXXX", or with
+/// `keepExtension` ".<stem>.tmp.XXXXXX<extension>" for writers that pick a format by extension. Throws InputError
+/// naming the target when it cannot.
+std::filesystem::path createTemporaryNextTo(const std::filesystem::path& target, bool keepExtension = false);
+
+/// Makes the complete file `temporary` (from createTemporaryNextTo) the new `target`: fsync, rename over the
+/// target, fsync of the folder. On failure removes `temporary` and throws InputError naming the target.
+void replaceWithTemporary(const std::filesystem::path& temporary, const std::filesystem::path& target);
+
 /// Writes `content` to `path` atomically (see AtomicFile); throws InputError naming the path on failure.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
