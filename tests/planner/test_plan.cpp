@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "poplar/planner/errors.h"
+#include "poplar/planner/format.h"
 #include "poplar/planner/pdfa_yaml.h"
 #include "poplar/planner/plan.h"
 
@@ -89,4 +90,14 @@ TEST_CASE("parseWeights refuses bad weight vectors", "[plan]") {
     CHECK_THROWS_WITH(parseWeights("0,0", 2), Catch::Contains("positive"));
     CHECK_THROWS_WITH(parseWeights("1,inf", 2), Catch::Contains("not a number"));
     CHECK_THROWS_AS(parseWeights("", 1), InputError);
+    // The list parser under it, as --mixture uses it: any finite numbers, named in the count message.
+    CHECK(parseNumberList("1.5, -2", 2, "--mixture", "values") == std::vector<double>{1.5, -2});
+    CHECK_THROWS_WITH(parseNumberList("1", 2, "--mixture", "values"),
+                      Catch::Contains("--mixture: '1' has 1 values but there are 2 objectives"));
+}
+
+TEST_CASE("formatVector prints a fixed number of decimals", "[plan]") {
+    CHECK(formatVector({0.25, 1, 1.0 / 3}, 2) == "[0.25, 1.00, 0.33]");
+    CHECK(formatVector({0.2406298}) == "[0.2406]");
+    CHECK(formatVector({}) == "[]");
 }

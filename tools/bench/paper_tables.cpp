@@ -22,10 +22,12 @@
 #include <utility>
 #include <vector>
 
+#include "poplar/planner/format.h"
 #include "poplar/planner/pareto.h"
 
 namespace {
 
+using poplar::planner::formatVector;
 using Vec = std::vector<double>;
 
 /// Half a unit of the paper's last printed digit, plus room for binary rounding.
@@ -140,16 +142,6 @@ Vec normalised(Vec w) {
 /// True when `ours` prints as `paper` at two decimals (up to the rounding of the paper's last digit).
 bool printsAs(const Vec& ours, const Vec& paper) { return maxDiff(ours, paper) <= kPrinted; }
 
-std::string fmt(const Vec& v, int digits = 4) {
-    std::string out = "[";
-    char buf[32];
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        std::snprintf(buf, sizeof buf, "%s%.*f", i ? ", " : "", digits, v[i]);
-        out += buf;
-    }
-    return out + "]";
-}
-
 /// The point whose value vector is nearest to `value` in max-norm (the norm of printing to fixed decimals).
 std::size_t nearest(const std::vector<Point>& points, const Vec& value) {
     std::size_t best = 0;
@@ -162,7 +154,7 @@ std::size_t nearest(const std::vector<Point>& points, const Vec& value) {
 const Point& weightedFor(const PlanData& plan, const Vec& w, const char* path) {
     for (const auto& p : plan.weighted)
         if (maxDiff(normalised(p.weights), normalised(w)) < 1e-9) return p;
-    throw std::runtime_error(std::string(path) + ": no policy for the weights " + fmt(w, 2));
+    throw std::runtime_error(std::string(path) + ": no policy for the weights " + formatVector(w, 2));
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -254,8 +246,9 @@ void printEqual(const PlanData& det, const PlanData& sto, const char* detPath, c
     std::printf("| --- | --- | --- | ---: | --- |\n");
     auto row = [](const char* name, const PlanData& d, const char* path, const Vec& paper) {
         const Point& p = weightedFor(d, kEqualWeights, path);
-        std::printf("| %s | %s | %s | %.4f | %s |\n", name, fmt(paper, 2).c_str(), fmt(p.outcomes).c_str(),
-                    maxDiff(p.outcomes, paper), printsAs(p.outcomes, paper) ? "yes" : "**no**");
+        std::printf("| %s | %s | %s | %.4f | %s |\n", name, formatVector(paper, 2).c_str(),
+                    formatVector(p.outcomes).c_str(), maxDiff(p.outcomes, paper),
+                    printsAs(p.outcomes, paper) ? "yes" : "**no**");
     };
     row("deterministic", det, detPath, kPaperEqualDeterministic);
     row("stochastic", sto, stoPath, kPaperEqualStochastic);
@@ -319,10 +312,10 @@ void printTableOne(const PlanData& det, const char* path) {
         const Point& p = weightedFor(det, row.weights, path);
         const bool same = printsAs(p.value, row.value);
         if (!same) differing.push_back(k);
-        std::printf("| %zu | %s | %s | %s | %s | %s | %s | %s |\n", k + 1, fmt(row.weights, 2).c_str(),
-                    fmt(row.value, 2).c_str(), fmt(p.value).c_str(), fmt(row.outcomes, 2).c_str(),
-                    fmt(p.outcomes).c_str(), same ? "same" : "**differs**",
-                    printsAs(p.outcomes, row.outcomes) ? "same" : "differs");
+        std::printf("| %zu | %s | %s | %s | %s | %s | %s | %s |\n", k + 1, formatVector(row.weights, 2).c_str(),
+                    formatVector(row.value, 2).c_str(), formatVector(p.value).c_str(),
+                    formatVector(row.outcomes, 2).c_str(), formatVector(p.outcomes).c_str(),
+                    same ? "same" : "**differs**", printsAs(p.outcomes, row.outcomes) ? "same" : "differs");
     }
 
     std::printf(
@@ -357,8 +350,8 @@ void printTableOne(const PlanData& det, const char* path) {
         const double wide = regionMargin(det.vertices, best, row.weights, 0.01).t;
         const Vec w = normalised(row.weights);
         std::printf("| %zu | %zu | %s | %s | %.4f | %.2e | %.2e | %.4f | %s | %.2e |\n", k + 1, candidates,
-                    fmt(pv.value).c_str(), fmt(pv.outcomes).c_str(), maxDiff(pv.value, row.value), near, wide, slack->s,
-                    fmt(slack->w, 3).c_str(), dot(w, ours.value) - dot(w, pv.value));
+                    formatVector(pv.value).c_str(), formatVector(pv.outcomes).c_str(), maxDiff(pv.value, row.value),
+                    near, wide, slack->s, formatVector(slack->w, 3).c_str(), dot(w, ours.value) - dot(w, pv.value));
     }
     std::printf("\n");
 }
@@ -411,7 +404,7 @@ void printRandom(const std::string& name, const PlanData& d) {
     std::printf("| %s | %.0e (%.1e) | %llu | %zu | %zu | %zu | %zu | %.1e | %zu | %zu | %.4f | %s | %.2e |\n",
                 name.c_str(), d.epsilon, d.gap, static_cast<unsigned long long>(d.seed), d.random.size(),
                 distinct.size(), dominated, onVertex, excess, d.vertices.size(), missed, farthest,
-                fmt(d.vertices[farthestVertex].value).c_str(), regret);
+                formatVector(d.vertices[farthestVertex].value).c_str(), regret);
 }
 
 void printRandomSection(const std::vector<std::pair<std::string, PlanData>>& plans) {

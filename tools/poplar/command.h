@@ -23,7 +23,4 @@ void registerValidate(CLI::App& app, const GlobalOptions& global);
 void registerRender(CLI::App& app, const GlobalOptions& global);
 void registerRegress(CLI::App& app, const GlobalOptions& global);
 
-/// "[a, b, c]" with `digits` decimals.
-std::string formatVector(const std::vector<double>& v, int digits = 4);
-
 }  // namespace poplar::cli

@@ -9,22 +9,13 @@
 #include "output_dir.h"
 #include "plan_options.h"
 #include "poplar/planner/atomic_file.h"
+#include "poplar/planner/format.h"
 #include "poplar/planner/policy_io.h"
 #include "poplar/plot/front_plot.h"
 #include "product_estimate.h"
 #include "progress_bar.h"
 
 namespace poplar::cli {
-
-std::string formatVector(const std::vector<double>& v, int digits) {
-    std::string out = "[";
-    char buf[64];
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        std::snprintf(buf, sizeof buf, "%s%.*f", i ? ", " : "", digits, v[i]);
-        out += buf;
-    }
-    return out + "]";
-}
 
 namespace {
 
@@ -39,8 +30,8 @@ struct PlanCommandOptions {
 void printTable(const planner::Plan& plan) {
     std::printf("\n%-4s %-8s %-34s %-34s %s\n", "#", "source", "weights", "value vector", "outcomes");
     auto row = [](std::size_t k, const char* source, const planner::WeightedResult& r) {
-        std::printf("%-4zu %-8s %-34s %-34s %s\n", k + 1, source, formatVector(r.weights, 2).c_str(),
-                    formatVector(r.value).c_str(), formatVector(r.outcomes).c_str());
+        std::printf("%-4zu %-8s %-34s %-34s %s\n", k + 1, source, planner::formatVector(r.weights, 2).c_str(),
+                    planner::formatVector(r.value).c_str(), planner::formatVector(r.outcomes).c_str());
     };
     for (std::size_t k = 0; k < plan.weighted.size(); ++k) row(k, "weights", plan.weighted[k]);
     for (std::size_t k = 0; k < plan.random.size(); ++k) row(k, "random", plan.random[k]);
@@ -49,8 +40,10 @@ void printTable(const planner::Plan& plan) {
         std::printf("\nexact front: %zu vertices, gap %.3g (epsilon %.3g), %zu solves\n", f.vertices.size(), f.gap,
                     f.epsilon, f.solves);
         for (std::size_t k = 0; k < f.vertices.size(); ++k)
-            std::printf("%-4zu %-8s %-34s %-34s %s\n", k + 1, "vertex", formatVector(f.vertices[k].weights, 2).c_str(),
-                        formatVector(f.vertices[k].value).c_str(), formatVector(f.vertices[k].outcomes).c_str());
+            std::printf("%-4zu %-8s %-34s %-34s %s\n", k + 1, "vertex",
+                        planner::formatVector(f.vertices[k].weights, 2).c_str(),
+                        planner::formatVector(f.vertices[k].value).c_str(),
+                        planner::formatVector(f.vertices[k].outcomes).c_str());
     }
 }
 

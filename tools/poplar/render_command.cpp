@@ -14,6 +14,7 @@
 #include "output_dir.h"
 #include "policy_selection.h"
 #include "poplar/planner/errors.h"
+#include "poplar/planner/format.h"
 #include "poplar/render/contact_sheet.h"
 #include "poplar/render/frame_renderer.h"
 #include "poplar/render/rollout_movie.h"
@@ -89,7 +90,8 @@ struct Scene {
 
     /// "weights 1 [0.25, 0.25, 0.25, 0.25]", "mixture", ...
     std::string policyName() const {
-        return selected.weights.empty() ? selected.name : selected.name + " " + formatVector(selected.weights, 2);
+        return selected.weights.empty() ? selected.name
+                                        : selected.name + " " + planner::formatVector(selected.weights, 2);
     }
 
     const std::string& className(const sim::RolloutRecord& r) const { return model.pdfa->classNames()[r.finalClass]; }
