@@ -124,6 +124,13 @@ void addPolicySelectionOptions(CLI::App& cmd, PolicySelectionOptions& o) {
                  "frequencies instead of drawing a vertex policy per rollout");
 }
 
+planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress) {
+    planner::PlanRequest request = makeRequest(options, *model.pdfa);
+    request.productOptions.progress = progress;
+    request.frontOptions.progress = progress;
+    return planner::makePlan(model.mdp(), *model.pdfa, request, model.mdpSeconds);
+}
+
 SelectedPolicy selectPolicy(const LoadedModel& model, const PolicySelectionOptions& o,
                             const planner::ProgressFn& progress) {
     const bool mixture = !o.mixture.empty();
@@ -131,11 +138,8 @@ SelectedPolicy selectPolicy(const LoadedModel& model, const PolicySelectionOptio
     if (o.memoryless && !mixture) throw InputError("--memoryless needs --mixture");
     PlanOptions planOptions = o.plan;
     planOptions.front |= mixture;
-    planner::PlanRequest request = makeRequest(planOptions, *model.pdfa);
-    request.productOptions.progress = progress;
-    request.frontOptions.progress = progress;
     SelectedPolicy sel;
-    sel.plan = planner::makePlan(model.mdp(), *model.pdfa, request, model.mdpSeconds);
+    sel.plan = planFor(model, planOptions, progress);
     if (mixture)
         selectMixture(sel, o.mixture, o.memoryless);
     else

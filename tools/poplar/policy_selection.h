@@ -50,6 +50,10 @@ struct SelectedPolicy {
     nlohmann::json toJson(const planner::Pdfa& pdfa) const;
 };
 
+/// The plan the options ask for (the product, its objectives and every policy of --weights, --random, --front),
+/// with progress reported while the product and the front are built.
+planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress = {});
+
 /// Plans per the options and picks one policy. Throws InputError when the options name no single policy (e.g.
 /// --front without --policy or --mixture, or K out of range).
 SelectedPolicy selectPolicy(const LoadedModel& model, const PolicySelectionOptions& options,

@@ -85,7 +85,6 @@ nlohmann::json summaryJson(const SimulateOptions& o, const sim::RolloutSummary& 
     j["classes"] = pdfa.classNames();
     j["counts"] = counts;
     j["frequencies"] = freq;
-    j["predicted"] = j["policy"]["predicted_outcomes"];
     j["objectives"] = objectives;
     j["completed"] = completed;
     j["off_model"] = {{"count", s.offModel},

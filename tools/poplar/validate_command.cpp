@@ -78,10 +78,7 @@ void select(Selection& s, const LoadedModel& model, const PolicySelectionOptions
         s.candidates.push_back(std::move(c));
         return;
     }
-    planner::PlanRequest request = makeRequest(o.plan, *model.pdfa);
-    request.productOptions.progress = progress;
-    request.frontOptions.progress = progress;
-    s.all.emplace(planner::makePlan(model.mdp(), *model.pdfa, request, model.mdpSeconds));
+    s.all.emplace(planFor(model, o.plan, progress));
     const planner::Plan& plan = *s.all;
     const auto add = [&](const std::string& source, std::size_t k, const planner::WeightedResult& r) {
         s.candidates.push_back(
