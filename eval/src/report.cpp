@@ -4,17 +4,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "number_text.h"
 #include "poplar/planner/atomic_file.h"
 
 namespace poplar::eval {
 namespace {
 
-std::string number(double x, const char* format = "%.10g") {
-    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, x);
-    return buf;
-}
+using detail::formatNumber;
 
 nlohmann::json rolloutJson(const std::optional<RolloutId>& id) {
     if (!id) return nullptr;
@@ -73,12 +69,12 @@ std::string csvField(const std::string& s) {
 std::string weightsText(const std::vector<double>& w) {
     if (w.empty()) return "-";
     std::string out;
-    for (std::size_t i = 0; i < w.size(); ++i) out += (i ? ", " : "") + number(w[i], "%.3g");
+    for (std::size_t i = 0; i < w.size(); ++i) out += (i ? ", " : "") + formatNumber(w[i], "%.3g");
     return out;
 }
 
 std::string intervalText(const Interval& i) {
-    return "[" + number(i.lower, "%.4f") + ", " + number(i.upper, "%.4f") + "]";
+    return "[" + formatNumber(i.lower, "%.4f") + ", " + formatNumber(i.upper, "%.4f") + "]";
 }
 
 std::string rolloutText(const RolloutId& id) {
@@ -87,13 +83,13 @@ std::string rolloutText(const RolloutId& id) {
 
 void checksTable(std::ostringstream& md, const char* kind, const std::vector<ProportionCheck>& checks,
                  const ValidationOptions& options) {
-    md << "| " << kind << " | predicted | count | empirical | " << number(100 * options.level, "%g") << " % "
+    md << "| " << kind << " | predicted | count | empirical | " << formatNumber(100 * options.level, "%g") << " % "
        << (options.interval == IntervalMethod::Wilson ? "Wilson" : "Clopper-Pearson")
        << " interval | difference | covered |\n| --- | ---: | ---: | ---: | --- | ---: | --- |\n";
     for (const auto& c : checks)
-        md << "| " << c.name << " | " << number(c.predicted, "%.4f") << " | " << c.count << " | "
-           << number(c.empirical, "%.4f") << " | " << intervalText(c.interval) << " | " << number(c.difference, "%+.4f")
-           << " | " << (c.covered ? "yes" : "**no**") << " |\n";
+        md << "| " << c.name << " | " << formatNumber(c.predicted, "%.4f") << " | " << c.count << " | "
+           << formatNumber(c.empirical, "%.4f") << " | " << intervalText(c.interval) << " | "
+           << formatNumber(c.difference, "%+.4f") << " | " << (c.covered ? "yes" : "**no**") << " |\n";
 }
 
 }  // namespace
@@ -134,11 +130,13 @@ std::string reportCsv(const ValidationResult& result) {
         const auto rows = [&](const char* kind, const std::vector<ProportionCheck>& checks) {
             for (const auto& c : checks)
                 csv << k + 1 << ',' << csvField(v.prediction.name) << ',' << kind << ',' << csvField(c.name) << ','
-                    << number(c.predicted) << ',' << c.count << ',' << v.completed << ',' << number(c.empirical) << ','
-                    << number(c.interval.lower) << ',' << number(c.interval.upper) << ',' << number(c.difference) << ','
+                    << formatNumber(c.predicted) << ',' << c.count << ',' << v.completed << ','
+                    << formatNumber(c.empirical) << ',' << formatNumber(c.interval.lower) << ','
+                    << formatNumber(c.interval.upper) << ',' << formatNumber(c.difference) << ','
                     << (c.covered ? "true" : "false") << ',' << csvField(toString(v.gof.method)) << ','
-                    << number(v.gof.statistic) << ',' << v.gof.degreesOfFreedom << ',' << number(v.gof.pValue) << ','
-                    << number(v.adjustedPValue) << ',' << toString(v.verdict) << '\n';
+                    << formatNumber(v.gof.statistic) << ',' << v.gof.degreesOfFreedom << ','
+                    << formatNumber(v.gof.pValue) << ',' << formatNumber(v.adjustedPValue) << ',' << toString(v.verdict)
+                    << '\n';
         };
         rows("class", v.classes);
         rows("objective", v.objectives);
@@ -154,13 +152,13 @@ std::string reportMarkdown(const ValidationResult& result, const ReportContext& 
     md << "- engine: " << context.engine << ", seed " << context.seed << ", " << context.rolloutsPerPolicy
        << " rollouts per policy";
     if (context.epsilon && context.delta)
-        md << " (Okamoto/Hoeffding: every class within " << number(*context.epsilon, "%g") << " with probability "
-           << number(1 - *context.delta, "%g") << ")";
+        md << " (Okamoto/Hoeffding: every class within " << formatNumber(*context.epsilon, "%g") << " with probability "
+           << formatNumber(1 - *context.delta, "%g") << ")";
     md << ", " << context.threads << " thread" << (context.threads == 1 ? "" : "s") << ", "
-       << number(context.seconds, "%.1f") << " s\n";
+       << formatNumber(context.seconds, "%.1f") << " s\n";
     md << "- goodness of fit: G-test (Monte Carlo G-test where an expected count is below "
-       << number(o.gof.minExpected, "%g") << "), Holm-corrected over " << result.policies.size() << " polic"
-       << (result.policies.size() == 1 ? "y" : "ies") << " at alpha = " << number(o.alpha, "%g") << "\n";
+       << formatNumber(o.gof.minExpected, "%g") << "), Holm-corrected over " << result.policies.size() << " polic"
+       << (result.policies.size() == 1 ? "y" : "ies") << " at alpha = " << formatNumber(o.alpha, "%g") << "\n";
     md << "- " << result.policies.size() - result.failures() << " passed, " << result.failures() << " failed\n\n";
 
     md << "| # | policy | weights | rollouts | test | statistic | df | p | Holm p | verdict |\n"
@@ -168,9 +166,10 @@ std::string reportMarkdown(const ValidationResult& result, const ReportContext& 
     for (std::size_t k = 0; k < result.policies.size(); ++k) {
         const auto& v = result.policies[k];
         md << "| " << k + 1 << " | " << v.prediction.name << " | " << weightsText(v.prediction.weights) << " | "
-           << v.rollouts << " | " << toString(v.gof.method) << " | " << number(v.gof.statistic, "%.3f") << " | "
-           << v.gof.degreesOfFreedom << " | " << number(v.gof.pValue, "%.3g") << " | "
-           << number(v.adjustedPValue, "%.3g") << " | " << (v.verdict == Verdict::Pass ? "PASS" : "**FAIL**") << " |\n";
+           << v.rollouts << " | " << toString(v.gof.method) << " | " << formatNumber(v.gof.statistic, "%.3f") << " | "
+           << v.gof.degreesOfFreedom << " | " << formatNumber(v.gof.pValue, "%.3g") << " | "
+           << formatNumber(v.adjustedPValue, "%.3g") << " | " << (v.verdict == Verdict::Pass ? "PASS" : "**FAIL**")
+           << " |\n";
     }
     for (std::size_t k = 0; k < result.policies.size(); ++k) {
         const auto& v = result.policies[k];

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "checks.h"
+#include "number_text.h"
 #include "poplar/eval/multiple_testing.h"
 #include "poplar/planner/random.h"
 
@@ -13,23 +14,13 @@ namespace {
 
 constexpr double kRounding = 1e-12;  // tolerance of a prediction's coverage by an interval
 
-bool isBefore(const RolloutId& a, const RolloutId& b) {
-    return a.seed < b.seed || (a.seed == b.seed && a.index < b.index);
-}
-
 // Keeps the rollout with the lower (seed, index).
 void keepFirst(std::optional<RolloutId>& first, const RolloutId& id) {
-    if (!first || isBefore(id, *first)) first = id;
+    if (!first || id < *first) first = id;
 }
 
 std::string describe(const RolloutId& id) {
     return "rollout " + std::to_string(id.index) + " of seed " + std::to_string(id.seed);
-}
-
-std::string formatNumber(const char* format, double x) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, x);
-    return buf;
 }
 
 Interval intervalFor(std::uint64_t k, std::uint64_t n, const ValidationOptions& options) {
@@ -95,7 +86,7 @@ PolicyValidation checkPolicy(const std::vector<std::string>& classNames, const p
         POPLAR_ASSERT(first.has_value(), "a class was observed without a first rollout");
         if (!v.impossible) v.impossible = ImpossibleOutcome{0, c, *first};
         v.impossible->rollouts += counts[c];
-        if (isBefore(*first, v.impossible->rollout)) {
+        if (*first < v.impossible->rollout) {
             v.impossible->cls = c;
             v.impossible->rollout = *first;
         }
@@ -114,8 +105,9 @@ void decide(PolicyValidation& v, const std::vector<std::string>& classNames, dou
                             " left the model (first: " + describe(*v.firstOffModel) + ")");
     if (v.gofRejected && !v.impossible)
         v.reasons.push_back(std::string("goodness of fit rejected: ") + toString(v.gof.method) +
-                            " p = " + formatNumber("%.3g", v.gof.pValue) + ", Holm-adjusted " +
-                            formatNumber("%.3g", v.adjustedPValue) + " <= alpha " + formatNumber("%g", alpha));
+                            " p = " + detail::formatNumber(v.gof.pValue, "%.3g") + ", Holm-adjusted " +
+                            detail::formatNumber(v.adjustedPValue, "%.3g") + " <= alpha " +
+                            detail::formatNumber(alpha, "%g"));
     v.verdict = v.reasons.empty() ? Verdict::Pass : Verdict::Fail;
 }
 

@@ -16,6 +16,7 @@
 ///
 /// This file is independent of the simulator: it aggregates tallies, however they were produced.
 
+#include <compare>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -32,7 +33,7 @@ namespace poplar::eval {
 struct RolloutId {
     std::uint64_t seed = 0;
     std::uint64_t index = 0;
-    friend bool operator==(const RolloutId&, const RolloutId&) = default;
+    friend auto operator<=>(const RolloutId&, const RolloutId&) = default;  ///< by seed, then index
 };
 
 /// What the rollouts of one policy produced: how many ended in each class, how many left the model, and the
