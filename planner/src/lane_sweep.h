@@ -1,11 +1,13 @@
 #pragma once
-// The exact backward sweep of an acyclic product for up to 8 weight vectors at once ("lanes"): one pass over
-// the transitions serves every lane, and each lane's arithmetic is exactly that of a single-lane sweep.
+// The exact backward sweep of an acyclic product's core (sweep_core.h) for up to 8 weight vectors at once
+// ("lanes"): one pass over the core serves every lane, and each lane's arithmetic is exactly that of a
+// single-lane sweep.
 
 #include <cstdint>
 #include <vector>
 
-#include "poplar/planner/product.h"
+#include "poplar/planner/solver.h"
+#include "sweep_core.h"
 
 namespace poplar::planner::detail {
 
@@ -13,21 +15,16 @@ inline constexpr std::size_t kMaxLanes = 8;
 using LaneMask = std::uint8_t;  // bit k: lane k
 
 struct LaneSweepResult {
-    std::vector<std::vector<RowId>> choice;  // per lane: chosen row per state
+    std::vector<std::vector<std::uint32_t>> choice;  // per lane: chosen core row per core state
+    std::vector<double> rootValue;                   // per lane: the optimal expected reward at x0
 };
 
-/// Sweeps in reverse topological `order` maximising, per lane, the expected goal reward `rewards[k][class]`
-/// (at most kMaxLanes lanes). The lowest row within `tol` of the best wins. With `allowed`, row r competes in
-/// lane k only if bit k of allowed[r] is set; with `optimal`, bit k of optimal[r] is set when r is within tol
-/// of the best in lane k.
-LaneSweepResult laneSweep(const Product& product, const std::vector<StateId>& order,
-                          const std::vector<std::vector<double>>& rewards, const std::vector<LaneMask>* allowed,
-                          std::vector<LaneMask>* optimal, double tol);
-
-/// The class distribution at x0 of the deterministic policy `choice` (a row per state) on the acyclic product:
-/// the probability mass of x0 pushed forward along the chosen rows in topological `order`. It touches only the
-/// chosen rows, once, which is a fraction of the sweep's work (the sweep reads every row).
-std::vector<double> forwardOutcomes(const Product& product, const std::vector<StateId>& order,
-                                    const std::vector<RowId>& choice);
+/// Sweeps the core maximising, per lane, the expected goal reward `rewards[k][class]` (at most kMaxLanes
+/// lanes). The lowest row within `tol` of the best wins. With `allowed`, core row r competes in lane k only if
+/// bit k of allowed[r] is set; with `optimal`, bit k of optimal[r] is set when r is within tol of the best in
+/// lane k. Uses the widest vector instructions up to `simd` that the CPU has; the results do not depend on it.
+LaneSweepResult laneSweep(const SweepCore& core, const std::vector<std::vector<double>>& rewards,
+                          const std::vector<LaneMask>* allowed, std::vector<LaneMask>* optimal, double tol,
+                          SimdLevel simd);
 
 }  // namespace poplar::planner::detail

@@ -90,6 +90,8 @@ struct Corner {
     std::vector<std::size_t> active;  // constraints tight here (at least d)
     bool checked = false;
     double improvement = 0;
+    bool looked = false;                                        // the solve cache was consulted
+    double optimum = std::numeric_limits<double>::quiet_NaN();  // the optimal weighted value here, once solved
 };
 
 /// The optimistic linear support state over d free objectives. New corners are found along the edges of the
@@ -98,6 +100,7 @@ class LinearSupport {
   public:
     LinearSupport(std::size_t d, const std::vector<double>& first) : d_(d) {
         points_.push_back(first);
+        flat_ = first;
         for (std::size_t j = 0; j < d; ++j) {
             Corner c;
             c.w.assign(d, 0.0);
@@ -113,17 +116,27 @@ class LinearSupport {
     std::vector<Corner>& corners() { return corners_; }
     const std::vector<std::vector<double>>& points() const { return points_; }
 
+    /// V_S(w): the highest of the points in direction w.
+    double surface(const std::vector<double>& w) const {
+        double best = -std::numeric_limits<double>::infinity();
+        for (std::size_t at = 0; at < flat_.size(); at += d_) best = std::max(best, dotAt(w, at));
+        return best;
+    }
+
     /// Adds point v: drops the corners it cuts and adds the new corners on their edges.
     void add(const std::vector<double>& v) {
         const std::size_t id = d_ + points_.size();
         points_.push_back(v);
+        flat_.insert(flat_.end(), v.begin(), v.end());
         std::vector<Corner> cut, kept;
+        near_.clear();
         for (auto& c : corners_) {
             const double above = dot(c.w, v) - c.u;
             if (above > kTight) {
                 cut.push_back(std::move(c));
             } else {
                 if (above >= -kTight) c.active.push_back(id);  // the new hyperplane passes through this corner
+                if (above >= -kNear) near_.push_back(kept.size());
                 kept.push_back(std::move(c));
             }
         }
@@ -134,6 +147,14 @@ class LinearSupport {
 
   private:
     static constexpr double kTight = 1e-11;
+    // A new corner lies on the new point's hyperplane, so a kept corner at its weight lies within this of it.
+    static constexpr double kNear = 1e-9;
+
+    double dotAt(const std::vector<double>& w, std::size_t at) const {
+        double s = 0.0;
+        for (std::size_t j = 0; j < d_; ++j) s += w[j] * flat_[at + j];
+        return s;
+    }
 
     void subsets(const std::vector<std::size_t>& active, std::vector<std::size_t>& pick, std::size_t pos,
                  std::size_t from, std::size_t id) {
@@ -178,24 +199,27 @@ class LinearSupport {
         }
         c.u = z(Eigen::Index(d_));
         for (std::size_t k = 0; k < points_.size(); ++k) {
-            const double above = dot(c.w, points_[k]) - c.u;
+            const double above = dotAt(c.w, k * d_) - c.u;
             if (above > 1e-10) return;  // infeasible: another point is higher here
             if (above >= -kTight) c.active.push_back(d_ + k);
         }
         for (std::size_t j = 0; j < d_; ++j)
             if (c.w[j] <= 1e-12) c.active.push_back(j);
         std::sort(c.active.begin(), c.active.end());
-        for (const auto& other : corners_) {
+        for (const std::size_t other : near_) {
             double diff = 0.0;
-            for (std::size_t j = 0; j < d_; ++j) diff = std::max(diff, std::abs(other.w[j] - c.w[j]));
+            for (std::size_t j = 0; j < d_; ++j) diff = std::max(diff, std::abs(corners_[other].w[j] - c.w[j]));
             if (diff < 1e-12) return;
         }
+        near_.push_back(corners_.size());
         corners_.push_back(std::move(c));
     }
 
     std::size_t d_;
     std::vector<std::vector<double>> points_;
+    std::vector<double> flat_;  // the points again, d_ values each, for the hot loops
     std::vector<Corner> corners_;
+    std::vector<std::size_t> near_;  // add(): the corners a new corner may coincide with
 };
 
 /// The vertices of the front among the points of a finished linear support: point k is a vertex when the corners
@@ -233,15 +257,15 @@ std::vector<double> project(const std::vector<double>& v, const std::vector<std:
 
 namespace {
 
-/// Solved weights (over the free objectives) and the free value found there, keyed by the weight rounded to a
-/// 1e-11 grid so that corners met again are not solved twice.
+/// Solved weights (over the free objectives) and the optimal weighted value found there, keyed by the weight
+/// rounded to a 1e-11 grid so that corners met again are not solved twice.
 class SolveCache {
   public:
-    const std::vector<double>* find(const std::vector<double>& w) const {
+    const double* find(const std::vector<double>& w) const {
         auto it = map_.find(key(w));
         return it == map_.end() ? nullptr : &it->second;
     }
-    void insert(const std::vector<double>& w, std::vector<double> value) { map_.emplace(key(w), std::move(value)); }
+    void insert(const std::vector<double>& w, double value) { map_.emplace(key(w), value); }
 
   private:
     static std::vector<long long> key(const std::vector<double>& w) {
@@ -249,8 +273,12 @@ class SolveCache {
         for (double x : w) k.push_back(std::llround(x * 1e11));
         return k;
     }
-    std::map<std::vector<long long>, std::vector<double>> map_;
+    std::map<std::vector<long long>, double> map_;
 };
+
+/// Corners solved per round: eight lanes for each of up to eight threads. Smaller rounds waste fewer solves on
+/// corners that a point found in the same round cuts off; larger ones keep more lanes busy.
+constexpr std::size_t kBatch = 32;
 
 }  // namespace
 
@@ -260,19 +288,11 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
     front.epsilon = options.epsilon;
 
     // Constant objectives: the maximum equals the minimum.
-    std::vector<std::vector<double>> extremes;
-    for (std::size_t i = 0; i < n; ++i)
-        for (double sign : {1.0, -1.0}) {
-            extremes.emplace_back(n, 0.0);
-            extremes.back()[i] = sign;
-        }
-    const std::vector<WeightedResult> ext = solver.solveMany(extremes);
-    front.solves += ext.size();
+    const std::vector<ObjectiveRange> ranges = solver.objectiveRanges();
     for (std::size_t i = 0; i < n; ++i) {
-        const double hi = ext[2 * i].value[i], lo = ext[2 * i + 1].value[i];
-        if (hi - lo <= options.constantTolerance) {
+        if (ranges[i].max - ranges[i].min <= options.constantTolerance) {
             front.constantObjectives.push_back(i);
-            front.constantValues.push_back(hi);
+            front.constantValues.push_back(ranges[i].max);
         } else {
             front.freeObjectives.push_back(i);
         }
@@ -299,33 +319,49 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
     found.push_back(solver.solve(fullWeights(first)));
     ++front.solves;
     SolveCache cache;
-    cache.insert(first, project(found[0].value, front.freeObjectives));
-    LinearSupport ls(d, *cache.find(first));
+    cache.insert(first, found[0].scalarValue);
+    LinearSupport ls(d, project(found[0].value, front.freeObjectives));
     for (;;) {
-        std::vector<std::vector<double>> batch, full;
-        for (const Corner& c : ls.corners())
-            if (!c.checked && !cache.find(c.w)) batch.push_back(c.w), full.push_back(fullWeights(c.w));
+        std::vector<Corner>& corners = ls.corners();
+        std::vector<std::size_t> batch;  // corner indices
+        std::vector<std::vector<double>> full;
+        for (std::size_t i = 0; i < corners.size(); ++i) {
+            Corner& c = corners[i];
+            if (!c.looked) {
+                c.looked = true;
+                if (const double* hit = cache.find(c.w)) c.optimum = *hit;
+            }
+            if (!c.checked && std::isnan(c.optimum) && batch.size() < kBatch)
+                batch.push_back(i), full.push_back(fullWeights(c.w));
+        }
         if (batch.empty()) {
             // Every corner's weight is solved: record improvements and stop when all are checked.
             bool any = false;
-            for (Corner& c : ls.corners()) {
+            for (Corner& c : corners) {
                 if (c.checked) continue;
                 c.checked = any = true;
-                c.improvement = std::max(0.0, dot(c.w, *cache.find(c.w)) - c.u);
+                c.improvement = std::max(0.0, c.optimum - c.u);
             }
             if (!any) break;
             continue;
         }
         if (front.solves + batch.size() > options.maxSolves)
             throw LimitError("the exact front needs more than " + std::to_string(options.maxSolves) + " solves");
-        std::vector<WeightedResult> results = solver.solveMany(full);
+        // Only the weights that beat the surface by more than epsilon need their policy and value vector.
+        std::vector<WeightedResult> results = solver.solveMany(
+            full, [&](std::size_t b, double scalar) { return scalar - corners[batch[b]].u > options.epsilon; });
         front.solves += results.size();
+        std::vector<std::vector<double>> weights;  // the batch's weights, before adding points moves the corners
         for (std::size_t b = 0; b < batch.size(); ++b) {
+            Corner& c = corners[batch[b]];
+            c.optimum = results[b].scalarValue;
+            cache.insert(c.w, c.optimum);
+            weights.push_back(c.w);
+        }
+        for (std::size_t b = 0; b < batch.size(); ++b) {
+            if (results[b].value.empty()) continue;
             std::vector<double> v = project(results[b].value, front.freeObjectives);
-            double surface = -std::numeric_limits<double>::infinity();
-            for (const auto& pt : ls.points()) surface = std::max(surface, dot(batch[b], pt));
-            cache.insert(batch[b], v);
-            if (dot(batch[b], v) - surface > options.epsilon) {
+            if (dot(weights[b], v) - ls.surface(weights[b]) > options.epsilon) {  // points of this batch count
                 found.push_back(std::move(results[b]));
                 ls.add(v);
             }

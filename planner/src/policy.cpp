@@ -19,6 +19,20 @@ Policy Policy::deterministic(const SparseModel& model, std::vector<RowId> choice
     return p;
 }
 
+Policy Policy::deterministic(const SparseModel& model, std::shared_ptr<const SharedChoices> shared,
+                             std::vector<RowId> own) {
+    POPLAR_ASSERT(shared && shared->base.size() == model.numStates() && own.size() == shared->states.size(),
+                  "shared choices of this model, one own choice per slot");
+    for (std::size_t k = 0; k < own.size(); ++k) {
+        const StateId s = shared->states[k];
+        POPLAR_ASSERT(own[k] >= model.rowBegin(s) && own[k] < model.rowEnd(s), "choice outside its group");
+    }
+    Policy p;
+    p.choice_ = std::move(own);
+    p.shared_ = std::move(shared);
+    return p;
+}
+
 Policy Policy::stochastic(const SparseModel& model, std::vector<double> rowProb) {
     POPLAR_ASSERT(rowProb.size() == model.numRows(), "one probability per row");
     std::vector<RowId> choice(model.numStates(), 0);
@@ -40,7 +54,7 @@ Policy Policy::stochastic(const SparseModel& model, std::vector<double> rowProb)
 
 RowId Policy::chosenRow(StateId s) const {
     POPLAR_ASSERT(isDeterministic(), "chosenRow of a stochastic policy");
-    return choice_[s];
+    return row(s);
 }
 
 namespace {

@@ -9,6 +9,7 @@
 #include "lane_sweep.h"
 #include "poplar/planner/errors.h"
 #include "poplar/planner/structure.h"
+#include "sweep_core.h"
 
 namespace poplar::planner {
 
@@ -127,6 +128,29 @@ WeightedSolver::WeightedSolver(const Product& product, const Objectives& objecti
         if (product.isGoal(x)) present |= ClassMask{1} << product.goalClass[x];
     for (ClassMask z : objectives.classes)
         structurallyConstant_.push_back((z & present) == present || (z & present) == 0);
+    if (order_)
+        core_ = std::make_unique<const detail::SweepCore>(
+            detail::buildSweepCore(product, objectives, *order_, options_.dominanceReduction, options_.tieTolerance));
+}
+
+WeightedSolver::~WeightedSolver() = default;
+
+SweepSize WeightedSolver::sweepSize() const {
+    if (!core_) return {};
+    return {core_->size(), core_->numRows(), core_->column.size()};
+}
+
+const detail::SweepCore& WeightedSolver::coreFor(const std::vector<std::vector<double>>& weights, std::size_t begin,
+                                                 std::size_t end) const {
+    bool nonnegative = true;
+    for (std::size_t k = begin; k < end; ++k)
+        for (double w : weights[k]) nonnegative &= w >= 0.0;
+    if (nonnegative || !options_.dominanceReduction) return *core_;
+    std::call_once(fullCoreOnce_, [&] {
+        fullCore_ = std::make_unique<const detail::SweepCore>(
+            detail::buildSweepCore(product_, objectives_, *order_, false, options_.tieTolerance));
+    });
+    return *fullCore_;
 }
 
 bool WeightedSolver::needsTiePass(const std::vector<double>& weights) const {
@@ -141,9 +165,60 @@ void WeightedSolver::finish(WeightedResult& res) const {
     if (order_) res.lower = res.upper = res.scalarValue;
 }
 
+std::vector<ObjectiveRange> WeightedSolver::objectiveRanges() const {
+    const std::size_t d = objectives_.size();
+    std::vector<ObjectiveRange> out(d);
+    if (!order_) {
+        std::vector<std::vector<double>> extremes;
+        for (std::size_t i = 0; i < d; ++i)
+            for (double sign : {1.0, -1.0}) {
+                extremes.emplace_back(d, 0.0);
+                extremes.back()[i] = sign;
+            }
+        const std::vector<WeightedResult> ext = solveMany(extremes);
+        for (std::size_t i = 0; i < d; ++i) out[i] = {ext[2 * i + 1].value[i], ext[2 * i].value[i]};
+        return out;
+    }
+    // lo[s * d + i], hi[s * d + i]: the least and greatest P(reach Z_i) from s.
+    const SparseModel& m = product_.model;
+    std::vector<double> lo(std::size_t(m.numStates()) * d), hi(lo.size()), ql(d), qh(d);
+    for (auto it = order_->rbegin(); it != order_->rend(); ++it) {
+        const StateId s = *it;
+        double* ls = &lo[std::size_t(s) * d];
+        double* hs = &hi[std::size_t(s) * d];
+        if (product_.isGoal(s)) {
+            for (std::size_t i = 0; i < d; ++i)
+                ls[i] = hs[i] = double((objectives_.classes[i] >> product_.goalClass[s]) & 1u);
+            continue;
+        }
+        std::fill(ls, ls + d, std::numeric_limits<double>::infinity());
+        std::fill(hs, hs + d, -std::numeric_limits<double>::infinity());
+        for (RowId r = m.rowBegin(s); r < m.rowEnd(s); ++r) {
+            std::fill(ql.begin(), ql.end(), 0.0);
+            std::fill(qh.begin(), qh.end(), 0.0);
+            const auto succ = m.successors(r);
+            const auto pr = m.probabilities(r);
+            for (std::size_t e = 0; e < succ.size(); ++e)
+                for (std::size_t i = 0; i < d; ++i) {
+                    ql[i] += pr[e] * lo[std::size_t(succ[e]) * d + i];
+                    qh[i] += pr[e] * hi[std::size_t(succ[e]) * d + i];
+                }
+            for (std::size_t i = 0; i < d; ++i) ls[i] = std::min(ls[i], ql[i]), hs[i] = std::max(hs[i], qh[i]);
+        }
+    }
+    for (std::size_t i = 0; i < d; ++i)
+        out[i] = {lo[std::size_t(m.initial()) * d + i], hi[std::size_t(m.initial()) * d + i]};
+    return out;
+}
+
 WeightedResult WeightedSolver::solve(const std::vector<double>& weights) const { return solveMany({weights})[0]; }
 
 std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vector<double>>& weights) const {
+    return solveMany(weights, {});
+}
+
+std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vector<double>>& weights,
+                                                      const CompleteFn& complete) const {
     for (const auto& w : weights) POPLAR_ASSERT(w.size() == objectives_.size(), "one weight per objective");
     std::vector<WeightedResult> out(weights.size());
     const std::size_t chunks = (weights.size() + detail::kMaxLanes - 1) / detail::kMaxLanes;
@@ -151,7 +226,7 @@ std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vec
         const std::size_t begin = chunk * detail::kMaxLanes;
         const std::size_t end = std::min(weights.size(), begin + detail::kMaxLanes);
         if (order_) {
-            solveAcyclic(weights, begin, end, out);
+            solveAcyclic(weights, begin, end, complete, out);
         } else {
             for (std::size_t k = begin; k < end; ++k) out[k] = solveCyclic(weights[k]);
         }
@@ -172,17 +247,27 @@ std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vec
 }
 
 void WeightedSolver::solveAcyclic(const std::vector<std::vector<double>>& weights, std::size_t begin, std::size_t end,
-                                  std::vector<WeightedResult>& out) const {
+                                  const CompleteFn& complete, std::vector<WeightedResult>& out) const {
     const std::size_t nc = product_.numClasses;
+    const detail::SweepCore& core = coreFor(weights, begin, end);
     std::vector<std::vector<double>> rewards;
-    std::vector<std::size_t> tieLanes;  // lanes that need the lexicographic tie pass
+    bool anyTies = false;
     for (std::size_t k = begin; k < end; ++k) {
         rewards.push_back(classRewards(objectives_, nc, weights[k]));
-        if (needsTiePass(weights[k])) tieLanes.push_back(k - begin);
+        anyTies |= needsTiePass(weights[k]);
     }
     std::vector<detail::LaneMask> optimal;
-    detail::LaneSweepResult first = detail::laneSweep(product_, *order_, rewards, nullptr,
-                                                      tieLanes.empty() ? nullptr : &optimal, options_.tieTolerance);
+    detail::LaneSweepResult first =
+        detail::laneSweep(core, rewards, nullptr, anyTies ? &optimal : nullptr, options_.tieTolerance, options_.simd);
+    std::vector<std::size_t> wanted, tieLanes;  // lanes to complete; those of them that need the tie pass
+    for (std::size_t k = begin; k < end; ++k) {
+        WeightedResult& res = out[k];
+        res.weights = weights[k];
+        res.scalarValue = res.lower = res.upper = first.rootValue[k - begin];
+        if (complete && !complete(k, res.scalarValue)) continue;
+        wanted.push_back(k - begin);
+        if (needsTiePass(weights[k])) tieLanes.push_back(k - begin);
+    }
     if (!tieLanes.empty()) {
         // Among the optimal rows of each tie lane, maximise the sum of all objectives (every weight 1).
         const std::vector<double> secondary =
@@ -192,15 +277,14 @@ void WeightedSolver::solveAcyclic(const std::vector<std::vector<double>>& weight
             for (std::size_t j = 0; j < tieLanes.size(); ++j)
                 if ((optimal[r] >> tieLanes[j]) & 1u) allowed[r] |= detail::LaneMask(1u << j);
         detail::LaneSweepResult second =
-            detail::laneSweep(product_, *order_, std::vector<std::vector<double>>(tieLanes.size(), secondary), &allowed,
-                              nullptr, options_.tieTolerance);
+            detail::laneSweep(core, std::vector<std::vector<double>>(tieLanes.size(), secondary), &allowed, nullptr,
+                              options_.tieTolerance, options_.simd);
         for (std::size_t j = 0; j < tieLanes.size(); ++j) first.choice[tieLanes[j]] = std::move(second.choice[j]);
     }
-    for (std::size_t k = begin; k < end; ++k) {
-        WeightedResult& res = out[k];
-        res.weights = weights[k];
-        res.outcomes = detail::forwardOutcomes(product_, *order_, first.choice[k - begin]);
-        res.policy = Policy::deterministic(product_.model, std::move(first.choice[k - begin]));
+    for (const std::size_t lane : wanted) {
+        WeightedResult& res = out[begin + lane];
+        res.outcomes = detail::forwardOutcomes(core, first.choice[lane]);
+        res.policy = detail::productPolicy(product_, core, first.choice[lane]);
         res.value = objectives_.valueOf(res.outcomes);
         finish(res);
     }

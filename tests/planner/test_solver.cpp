@@ -60,6 +60,7 @@ TEST_CASE("zero-weight corner does not give a weakly dominated policy", "[solver
     Objectives o = makeObjectives(chain3());
     SolverOptions plain;
     plain.lexicographicTies = false;
+    plain.dominanceReduction = false;  // b dominates a, so the reduction alone would pick b
     WeightedSolver naive(p, o, plain);
     WeightedResult bad = naive.solve({1, 0, 0});
     CHECK(bad.value == std::vector<double>{0.5, 0.5, 1.0});  // the trap: lowest index wins the tie

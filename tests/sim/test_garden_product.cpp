@@ -220,3 +220,30 @@ TEST_CASE("deterministic bee: P(p1) < 0.25 on every vertex of the exact front", 
     // The largest P(p1) of any policy (weight on Z1 only, ties broken towards the other objectives) is a vertex.
     CHECK(maxP1 == Approx(solver.solve({1, 0, 0, 0}).outcomes[0]).margin(1e-12));
 }
+
+TEST_CASE("the dominance reduction on the garden: the same optima from a core of q0 states", "[paper]") {
+    // After the first flower only one trade-off is left (q1: P(p1) alone; q3, q5: P(p2) alone) and q2, q4 absorb,
+    // so every product state whose PDFA state is not q0 has a dominating row: the core lies within the q0 states.
+    const std::uint32_t q0 = 0;
+    poplar::planner::SolverOptions off;
+    off.dominanceReduction = false;
+    for (const char* file : {"garden.yaml", "garden-stochastic.yaml"}) {
+        const Garden g(file);
+        INFO(file);
+        REQUIRE(g.pdfa.initial() == q0);
+        std::size_t q0States = 0;
+        for (StateId x = 0; x < g.product.model.numStates(); ++x)
+            q0States += !g.product.isGoal(x) && g.product.pdfaState[x] == q0;
+        const WeightedSolver reduced(g.product, g.objectives), full(g.product, g.objectives, off);
+        const auto size = reduced.sweepSize();
+        CHECK(size.states > 0);
+        CHECK(size.states <= q0States);
+        CHECK(size.entries < g.product.model.numTransitions() / 5);
+        const auto weights = poplar::planner::randomWeights(24, 4, 3);
+        const auto a = reduced.solveMany(weights), b = full.solveMany(weights);
+        for (std::size_t k = 0; k < weights.size(); ++k) {
+            CHECK(a[k].scalarValue == Approx(b[k].scalarValue).margin(1e-12));
+            for (std::size_t c = 0; c < 4; ++c) CHECK(a[k].outcomes[c] == Approx(b[k].outcomes[c]).margin(1e-12));
+        }
+    }
+}

@@ -109,6 +109,22 @@ void productBuild(benchmark::State& state, Model m) {
         static_cast<double>(state.iterations()) * product.model.numTransitions(), benchmark::Counter::kIsRate);
 }
 
+/// Solver set-up: the topological order and the dominance reduction (the core every later sweep visits).
+void solverSetup(benchmark::State& state, Model m) {
+    const Solved s(m);
+    planner::SweepSize size;
+    for (auto _ : state) {
+        const planner::WeightedSolver solver(s.product, s.objectives, planner::SolverOptions{.threads = 1});
+        size = solver.sweepSize();
+        benchmark::DoNotOptimize(size);
+    }
+    sizeCounters(state, s.product);
+    state.counters["core_states"] = static_cast<double>(size.states);
+    state.counters["core_rows"] = static_cast<double>(size.rows);
+    state.counters["core_entries"] = static_cast<double>(size.entries);
+    state.counters["s_per_M_transitions"] = perMillionTransitions(state, s.product);
+}
+
 void weightedSolve(benchmark::State& state, Model m) {
     const Solved s(m);
     const std::vector<double> equal(s.objectives.size(), 1.0 / double(s.objectives.size()));
@@ -123,10 +139,15 @@ void randomPolicies(benchmark::State& state, Model m) {
     sizeCounters(state, s.product);
 }
 
-void exactFront(benchmark::State& state, Model m) {
+/// The exact front from a fresh solver: its set-up (the reduction) counts. `reduce` off sweeps the whole product.
+void exactFront(benchmark::State& state, Model m, bool reduce) {
     const Solved s(m);
     planner::Front front;
-    for (auto _ : state) front = planner::computeFront(s.solver);
+    for (auto _ : state) {
+        const planner::WeightedSolver solver(s.product, s.objectives,
+                                             planner::SolverOptions{.threads = 1, .dominanceReduction = reduce});
+        front = planner::computeFront(solver);
+    }
     sizeCounters(state, s.product);
     state.counters["vertices"] = static_cast<double>(front.vertices.size());
     state.counters["free_objectives"] = static_cast<double>(front.freeObjectives.size());
@@ -146,6 +167,11 @@ BENCHMARK_CAPTURE(productBuild, garden_stochastic, Model::kGardenStochastic)
     ->Unit(benchmark::kMillisecond)
     ->Apply(spread);
 BENCHMARK_CAPTURE(productBuild, layered, Model::kLayered)->Unit(benchmark::kMillisecond)->Apply(spread);
+BENCHMARK_CAPTURE(solverSetup, garden, Model::kGarden)->Unit(benchmark::kMillisecond)->Apply(spread);
+BENCHMARK_CAPTURE(solverSetup, garden_stochastic, Model::kGardenStochastic)
+    ->Unit(benchmark::kMillisecond)
+    ->Apply(spread);
+BENCHMARK_CAPTURE(solverSetup, layered, Model::kLayered)->Unit(benchmark::kMillisecond)->Apply(spread);
 BENCHMARK_CAPTURE(weightedSolve, garden, Model::kGarden)->Unit(benchmark::kMillisecond)->Apply(spread);
 BENCHMARK_CAPTURE(weightedSolve, garden_stochastic, Model::kGardenStochastic)
     ->Unit(benchmark::kMillisecond)
@@ -156,12 +182,16 @@ BENCHMARK_CAPTURE(randomPolicies, garden_stochastic, Model::kGardenStochastic)
     ->Unit(benchmark::kMillisecond)
     ->Apply(spread);
 BENCHMARK_CAPTURE(randomPolicies, layered, Model::kLayered)->Unit(benchmark::kMillisecond)->Apply(spread);
-BENCHMARK_CAPTURE(exactFront, garden, Model::kGarden)->Unit(benchmark::kSecond)->Iterations(1)->Apply(spread);
-BENCHMARK_CAPTURE(exactFront, garden_stochastic, Model::kGardenStochastic)
+BENCHMARK_CAPTURE(exactFront, garden, Model::kGarden, true)->Unit(benchmark::kSecond)->Iterations(1)->Apply(spread);
+BENCHMARK_CAPTURE(exactFront, garden_stochastic, Model::kGardenStochastic, true)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->Apply(spread);
-BENCHMARK_CAPTURE(exactFront, layered, Model::kLayered)->Unit(benchmark::kSecond)->Iterations(1)->Apply(spread);
+BENCHMARK_CAPTURE(exactFront, layered, Model::kLayered, true)->Unit(benchmark::kSecond)->Iterations(1)->Apply(spread);
+BENCHMARK_CAPTURE(exactFront, garden_stochastic_unreduced, Model::kGardenStochastic, false)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Apply(spread);
 
 }  // namespace
 

@@ -2,6 +2,9 @@
 /// \file
 /// Weighted-sum solver of the multi-objective product MDP: maximise the expected goal value sum_{i: x in Z_i} w_i.
 
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -9,6 +12,19 @@
 #include "poplar/planner/product.h"
 
 namespace poplar::planner {
+
+namespace detail {
+struct SweepCore;
+}
+
+/// Vector instructions the acyclic sweep may use. Every level gives bit-identical results (the same IEEE
+/// operations in the same order, no fused multiply-add); wider ones are faster.
+enum class SimdLevel {
+    kBaseline,  ///< SSE2, every x86-64 CPU
+    kAvx2,
+    kAvx512,
+    kBest,  ///< the widest this CPU has
+};
 
 struct SolverOptions {
     double tieTolerance = 1e-12;  ///< actions within this of the best are tied; the lowest row wins
@@ -18,6 +34,18 @@ struct SolverOptions {
     /// all objectives, so that corner weights never give a weakly dominated policy.
     bool lexicographicTies = true;
     std::size_t threads = 1;  ///< solveMany spreads batches of 8 weight vectors over this many threads
+    /// Acyclic products: sweeps for nonnegative weights skip the states whose best row is the same for every
+    /// such weight (one row's objective vector dominates every policy's, within tieTolerance); see
+    /// docs/design.md. Weights with a negative entry always sweep the whole product.
+    bool dominanceReduction = true;
+    SimdLevel simd = SimdLevel::kBest;  ///< capped at what the CPU has
+};
+
+/// The part of an acyclic product that a sweep for nonnegative weights visits.
+struct SweepSize {
+    std::size_t states = 0;   ///< states whose best row depends on the weights
+    std::size_t rows = 0;     ///< their rows
+    std::size_t entries = 0;  ///< entries of those rows that lead to such states
 };
 
 /// Result of one weighted solve.
@@ -33,28 +61,51 @@ struct WeightedResult {
     std::size_t iterations = 0;
 };
 
+/// The least and the greatest value of one objective over all policies.
+struct ObjectiveRange {
+    double min = 0, max = 0;
+};
+
 /// Solver bound to one product: analyses it once (acyclic? improper states?) and then solves many weights.
 class WeightedSolver {
   public:
     /// Throws ModelError naming states when an end component avoids the goal states (Assumption 1 violated).
     WeightedSolver(const Product& product, const Objectives& objectives, SolverOptions options = {});
+    ~WeightedSolver();
+    WeightedSolver(const WeightedSolver&) = delete;
+    WeightedSolver& operator=(const WeightedSolver&) = delete;
 
     WeightedResult solve(const std::vector<double>& weights) const;
     /// Solves many weight vectors; on acyclic products up to 8 share one sweep. Each result equals solve()'s.
     std::vector<WeightedResult> solveMany(const std::vector<std::vector<double>>& weights) const;
+    /// Decides from a result's index and its optimal weighted value at x0 whether it needs its policy.
+    using CompleteFn = std::function<bool(std::size_t index, double scalarValue)>;
+    /// As solveMany, but on acyclic products a result for which `complete` returns false carries only its
+    /// weights and scalarValue (value, outcomes and policy stay empty), which saves the policy work when the
+    /// value alone decides. `complete` may be called from several threads at once.
+    std::vector<WeightedResult> solveMany(const std::vector<std::vector<double>>& weights,
+                                          const CompleteFn& complete) const;
     bool acyclic() const { return order_.has_value(); }
+    /// Per objective, its least and greatest value at x0 over all policies: on acyclic products one backward
+    /// pass that minimises and maximises every objective at once; otherwise two solves per objective.
+    std::vector<ObjectiveRange> objectiveRanges() const;
     /// Objectives whose value is the same for every policy because of which classes the product can reach:
     /// Z_i contains all reachable goal classes (always 1) or none (always 0). Zero weights on them never
     /// trigger the lexicographic tie pass.
     const std::vector<bool>& structurallyConstant() const { return structurallyConstant_; }
+    /// What an acyclic sweep for nonnegative weights visits (all zero on cyclic products).
+    SweepSize sweepSize() const;
     const Product& product() const { return product_; }
     const Objectives& objectives() const { return objectives_; }
 
   private:
     bool needsTiePass(const std::vector<double>& weights) const;
+    /// The core a sweep of weights[begin, end) may use: the reduced one when all are nonnegative.
+    const detail::SweepCore& coreFor(const std::vector<std::vector<double>>& weights, std::size_t begin,
+                                     std::size_t end) const;
     void finish(WeightedResult& res) const;
     void solveAcyclic(const std::vector<std::vector<double>>& weights, std::size_t begin, std::size_t end,
-                      std::vector<WeightedResult>& out) const;
+                      const CompleteFn& complete, std::vector<WeightedResult>& out) const;
     WeightedResult solveCyclic(const std::vector<double>& weights) const;
 
     const Product& product_;
@@ -62,6 +113,9 @@ class WeightedSolver {
     SolverOptions options_;
     std::optional<std::vector<StateId>> order_;
     std::vector<bool> structurallyConstant_;
+    std::unique_ptr<const detail::SweepCore> core_;  // acyclic only; reduced when options_.dominanceReduction
+    mutable std::once_flag fullCoreOnce_;            // the unreduced core, built for the first negative weight
+    mutable std::unique_ptr<const detail::SweepCore> fullCore_;
 };
 
 }  // namespace poplar::planner
