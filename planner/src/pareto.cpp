@@ -348,25 +348,32 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
         }
         if (front.solves + batch.size() > options.maxSolves)
             throw LimitError("the exact front needs more than " + std::to_string(options.maxSolves) + " solves");
-        // Only the weights that beat the surface by more than epsilon need their policy and value vector.
-        std::vector<WeightedResult> results = solver.solveMany(
-            full, [&](std::size_t b, double scalar) { return scalar - corners[batch[b]].u > options.epsilon; });
-        front.solves += results.size();
-        std::vector<std::vector<double>> weights;  // the batch's weights, before adding points moves the corners
-        for (std::size_t b = 0; b < batch.size(); ++b) {
-            Corner& c = corners[batch[b]];
-            c.optimum = results[b].scalarValue;
-            cache.insert(c.w, c.optimum);
-            weights.push_back(c.w);
+        // Only the weights that beat the surface by more than epsilon need their policy and value vector; the
+        // surface includes the points this round has added so far (results arrive in order).
+        std::vector<std::vector<double>> weights, added;
+        std::vector<double> height;  // the surface at each weight when the round began
+        for (const std::size_t i : batch) {
+            weights.push_back(corners[i].w);
+            height.push_back(corners[i].u);
+            corners[i].looked = false;  // after the round, the cache gives the surviving corners their optimum
         }
-        for (std::size_t b = 0; b < batch.size(); ++b) {
-            if (results[b].value.empty()) continue;
-            std::vector<double> v = project(results[b].value, front.freeObjectives);
-            if (dot(weights[b], v) - ls.surface(weights[b]) > options.epsilon) {  // points of this batch count
-                found.push_back(std::move(results[b]));
+        auto surface = [&](std::size_t b) {
+            double u = height[b];
+            for (const auto& pt : added) u = std::max(u, dot(weights[b], pt));
+            return u;
+        };
+        solver.solveEach(
+            full, [&](std::size_t b, double scalar) { return scalar - surface(b) > options.epsilon; },
+            [&](std::size_t b, WeightedResult&& result) {
+                cache.insert(weights[b], result.scalarValue);
+                if (result.value.empty()) return;
+                std::vector<double> v = project(result.value, front.freeObjectives);
+                if (dot(weights[b], v) - surface(b) <= options.epsilon) return;
+                found.push_back(std::move(result));
                 ls.add(v);
-            }
-        }
+                added.push_back(std::move(v));
+            });
+        front.solves += batch.size();
         if (options.progress) options.progress(ls.points().size(), ls.points().size() + ls.corners().size());
     }
     for (const auto& c : ls.corners()) front.gap = std::max(front.gap, c.improvement);

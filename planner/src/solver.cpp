@@ -213,28 +213,20 @@ std::vector<ObjectiveRange> WeightedSolver::objectiveRanges() const {
 
 WeightedResult WeightedSolver::solve(const std::vector<double>& weights) const { return solveMany({weights})[0]; }
 
-std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vector<double>>& weights) const {
-    return solveMany(weights, {});
-}
+struct WeightedSolver::Swept {
+    const detail::SweepCore* core = nullptr;
+    std::vector<std::vector<std::uint32_t>> choice;  // per lane; a tie lane's is final after resolveTies
+    std::vector<double> rootValue;                   // per lane, from the primary sweep
+    std::vector<char> tie;                           // per lane: needs the lexicographic tie pass
+    std::vector<detail::LaneMask> optimal;           // per core row: the lanes it is optimal in (tie lanes only)
+};
 
-std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vector<double>>& weights,
-                                                      const CompleteFn& complete) const {
-    for (const auto& w : weights) POPLAR_ASSERT(w.size() == objectives_.size(), "one weight per objective");
-    std::vector<WeightedResult> out(weights.size());
-    const std::size_t chunks = (weights.size() + detail::kMaxLanes - 1) / detail::kMaxLanes;
-    auto work = [&](std::size_t chunk) {
-        const std::size_t begin = chunk * detail::kMaxLanes;
-        const std::size_t end = std::min(weights.size(), begin + detail::kMaxLanes);
-        if (order_) {
-            solveAcyclic(weights, begin, end, complete, out);
-        } else {
-            for (std::size_t k = begin; k < end; ++k) out[k] = solveCyclic(weights[k]);
-        }
-    };
+void WeightedSolver::forEachChunk(std::size_t count, const std::function<void(std::size_t)>& work) const {
+    const std::size_t chunks = (count + detail::kMaxLanes - 1) / detail::kMaxLanes;
     const std::size_t threads = std::min<std::size_t>(std::max<std::size_t>(1, options_.threads), chunks);
     if (threads <= 1) {
         for (std::size_t c = 0; c < chunks; ++c) work(c);
-        return out;
+        return;
     }
     std::atomic<std::size_t> next{0};
     std::vector<std::thread> pool;
@@ -243,51 +235,104 @@ std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vec
             for (std::size_t c; (c = next++) < chunks;) work(c);
         });
     for (auto& th : pool) th.join();
+}
+
+std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vector<double>>& weights) const {
+    for (const auto& w : weights) POPLAR_ASSERT(w.size() == objectives_.size(), "one weight per objective");
+    std::vector<WeightedResult> out(weights.size());
+    forEachChunk(weights.size(), [&](std::size_t chunk) {
+        const std::size_t begin = chunk * detail::kMaxLanes;
+        const std::size_t end = std::min(weights.size(), begin + detail::kMaxLanes);
+        if (!order_) {
+            for (std::size_t k = begin; k < end; ++k) out[k] = solveCyclic(weights[k]);
+            return;
+        }
+        Swept swept = sweep(weights, begin, end);
+        resolveTies(swept);
+        for (std::size_t k = begin; k < end; ++k) out[k] = complete(swept, k - begin, weights[k]);
+    });
     return out;
 }
 
-void WeightedSolver::solveAcyclic(const std::vector<std::vector<double>>& weights, std::size_t begin, std::size_t end,
-                                  const CompleteFn& complete, std::vector<WeightedResult>& out) const {
+void WeightedSolver::solveEach(const std::vector<std::vector<double>>& weights, const DecideFn& decide,
+                               const TakeFn& take) const {
+    if (!order_) {
+        std::vector<WeightedResult> all = solveMany(weights);
+        for (std::size_t k = 0; k < all.size(); ++k) {
+            decide(k, all[k].scalarValue);
+            take(k, std::move(all[k]));
+        }
+        return;
+    }
+    for (const auto& w : weights) POPLAR_ASSERT(w.size() == objectives_.size(), "one weight per objective");
+    std::vector<Swept> swept((weights.size() + detail::kMaxLanes - 1) / detail::kMaxLanes);
+    forEachChunk(weights.size(), [&](std::size_t chunk) {
+        const std::size_t begin = chunk * detail::kMaxLanes;
+        swept[chunk] = sweep(weights, begin, std::min(weights.size(), begin + detail::kMaxLanes));
+    });
+    for (std::size_t k = 0; k < weights.size(); ++k) {
+        Swept& batch = swept[k / detail::kMaxLanes];
+        const std::size_t lane = k % detail::kMaxLanes;
+        if (decide(k, batch.rootValue[lane])) {
+            if (batch.tie[lane]) resolveTies(batch);  // the batch's other tie lanes too: one sweep serves all
+            take(k, complete(batch, lane, weights[k]));
+            continue;
+        }
+        WeightedResult res;
+        res.weights = weights[k];
+        res.scalarValue = res.lower = res.upper = batch.rootValue[lane];
+        take(k, std::move(res));
+    }
+}
+
+WeightedSolver::Swept WeightedSolver::sweep(const std::vector<std::vector<double>>& weights, std::size_t begin,
+                                            std::size_t end) const {
     const std::size_t nc = product_.numClasses;
-    const detail::SweepCore& core = coreFor(weights, begin, end);
+    Swept out;
+    out.core = &coreFor(weights, begin, end);
     std::vector<std::vector<double>> rewards;
-    bool anyTies = false;
+    bool anyTie = false;
     for (std::size_t k = begin; k < end; ++k) {
         rewards.push_back(classRewards(objectives_, nc, weights[k]));
-        anyTies |= needsTiePass(weights[k]);
+        out.tie.push_back(needsTiePass(weights[k]));
+        anyTie |= out.tie.back() != 0;
     }
-    std::vector<detail::LaneMask> optimal;
-    detail::LaneSweepResult first =
-        detail::laneSweep(core, rewards, nullptr, anyTies ? &optimal : nullptr, options_.tieTolerance, options_.simd);
-    std::vector<std::size_t> wanted, tieLanes;  // lanes to complete; those of them that need the tie pass
-    for (std::size_t k = begin; k < end; ++k) {
-        WeightedResult& res = out[k];
-        res.weights = weights[k];
-        res.scalarValue = res.lower = res.upper = first.rootValue[k - begin];
-        if (complete && !complete(k, res.scalarValue)) continue;
-        wanted.push_back(k - begin);
-        if (needsTiePass(weights[k])) tieLanes.push_back(k - begin);
+    detail::LaneSweepResult first = detail::laneSweep(*out.core, rewards, nullptr, anyTie ? &out.optimal : nullptr,
+                                                      options_.tieTolerance, options_.simd);
+    out.choice = std::move(first.choice);
+    out.rootValue = std::move(first.rootValue);
+    return out;
+}
+
+void WeightedSolver::resolveTies(Swept& swept) const {
+    std::vector<std::size_t> lanes;
+    for (std::size_t lane = 0; lane < swept.tie.size(); ++lane)
+        if (swept.tie[lane]) lanes.push_back(lane);
+    if (lanes.empty()) return;
+    // Among the optimal rows of each tie lane, maximise the sum of all objectives (every weight 1).
+    const std::vector<double> secondary =
+        classRewards(objectives_, product_.numClasses, std::vector<double>(objectives_.size(), 1.0));
+    std::vector<detail::LaneMask> allowed(swept.optimal.size(), 0);
+    for (std::size_t r = 0; r < allowed.size(); ++r)
+        for (std::size_t j = 0; j < lanes.size(); ++j)
+            if ((swept.optimal[r] >> lanes[j]) & 1u) allowed[r] |= detail::LaneMask(1u << j);
+    detail::LaneSweepResult second =
+        detail::laneSweep(*swept.core, std::vector<std::vector<double>>(lanes.size(), secondary), &allowed, nullptr,
+                          options_.tieTolerance, options_.simd);
+    for (std::size_t j = 0; j < lanes.size(); ++j) {
+        swept.choice[lanes[j]] = std::move(second.choice[j]);
+        swept.tie[lanes[j]] = 0;
     }
-    if (!tieLanes.empty()) {
-        // Among the optimal rows of each tie lane, maximise the sum of all objectives (every weight 1).
-        const std::vector<double> secondary =
-            classRewards(objectives_, nc, std::vector<double>(objectives_.size(), 1.0));
-        std::vector<detail::LaneMask> allowed(optimal.size(), 0);
-        for (std::size_t r = 0; r < optimal.size(); ++r)
-            for (std::size_t j = 0; j < tieLanes.size(); ++j)
-                if ((optimal[r] >> tieLanes[j]) & 1u) allowed[r] |= detail::LaneMask(1u << j);
-        detail::LaneSweepResult second =
-            detail::laneSweep(core, std::vector<std::vector<double>>(tieLanes.size(), secondary), &allowed, nullptr,
-                              options_.tieTolerance, options_.simd);
-        for (std::size_t j = 0; j < tieLanes.size(); ++j) first.choice[tieLanes[j]] = std::move(second.choice[j]);
-    }
-    for (const std::size_t lane : wanted) {
-        WeightedResult& res = out[begin + lane];
-        res.outcomes = detail::forwardOutcomes(core, first.choice[lane]);
-        res.policy = detail::productPolicy(product_, core, first.choice[lane]);
-        res.value = objectives_.valueOf(res.outcomes);
-        finish(res);
-    }
+}
+
+WeightedResult WeightedSolver::complete(const Swept& swept, std::size_t lane, const std::vector<double>& w) const {
+    WeightedResult res;
+    res.weights = w;
+    res.outcomes = detail::forwardOutcomes(*swept.core, swept.choice[lane]);
+    res.policy = detail::productPolicy(product_, *swept.core, swept.choice[lane]);
+    res.value = objectives_.valueOf(res.outcomes);
+    finish(res);
+    return res;
 }
 
 WeightedResult WeightedSolver::solveCyclic(const std::vector<double>& weights) const {

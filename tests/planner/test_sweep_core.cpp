@@ -1,5 +1,5 @@
 // The acyclic sweep's dominance reduction, its vector-unit variants, the objective ranges and the
-// value-only results of solveMany: each against the plain sweep or brute-force enumeration.
+// value-only results of solveEach: each against the plain sweep or brute-force enumeration.
 #include <catch2/catch.hpp>
 
 #include "poplar/planner/pareto.h"
@@ -156,19 +156,36 @@ TEST_CASE("objective ranges equal the brute-force extremes", "[core]") {
         }
 }
 
-TEST_CASE("solveMany completes only the results asked for", "[core]") {
+TEST_CASE("solveEach visits in order and completes only the results asked for", "[core]") {
     CounterRng rng(5, 25);
     Product p = test::randomProduct(30, 4, false, rng);
     Objectives o = test::makeObjectives(test::randomOrder(4, rng));
     const std::vector<std::vector<double>> weights = randomWeights(19, 4, 5);
-    WeightedSolver solver(p, o);
+    SolverOptions two;
+    two.threads = 2;
+    WeightedSolver solver(p, o, two);
     const auto all = solver.solveMany(weights);
-    const auto some = solver.solveMany(weights, [](std::size_t k, double) { return k % 3 == 0; });
+    std::vector<std::size_t> events;  // 2k: decide(k), 2k + 1: take(k)
+    std::vector<WeightedResult> some(weights.size());
+    solver.solveEach(
+        weights,
+        [&](std::size_t k, double scalar) {
+            events.push_back(2 * k);
+            CHECK(scalar == Approx(all[k].scalarValue).margin(1e-12));
+            return k % 3 == 0;
+        },
+        [&](std::size_t k, WeightedResult&& r) {
+            events.push_back(2 * k + 1);
+            some[k] = std::move(r);
+        });
+    REQUIRE(events.size() == 2 * weights.size());
+    for (std::size_t e = 0; e < events.size(); ++e) CHECK(events[e] == e);
     for (std::size_t k = 0; k < weights.size(); ++k) {
         CHECK(some[k].weights == weights[k]);
         CHECK(some[k].scalarValue == Approx(all[k].scalarValue).margin(1e-12));
         if (k % 3 == 0) {
             CHECK(some[k].value == all[k].value);
+            CHECK(some[k].outcomes == all[k].outcomes);
             CHECK(samePolicy(p, some[k].policy, all[k].policy));
         } else {
             CHECK(some[k].value.empty());

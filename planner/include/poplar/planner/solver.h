@@ -79,12 +79,16 @@ class WeightedSolver {
     /// Solves many weight vectors; on acyclic products up to 8 share one sweep. Each result equals solve()'s.
     std::vector<WeightedResult> solveMany(const std::vector<std::vector<double>>& weights) const;
     /// Decides from a result's index and its optimal weighted value at x0 whether it needs its policy.
-    using CompleteFn = std::function<bool(std::size_t index, double scalarValue)>;
-    /// As solveMany, but on acyclic products a result for which `complete` returns false carries only its
-    /// weights and scalarValue (value, outcomes and policy stay empty), which saves the policy work when the
-    /// value alone decides. `complete` may be called from several threads at once.
-    std::vector<WeightedResult> solveMany(const std::vector<std::vector<double>>& weights,
-                                          const CompleteFn& complete) const;
+    using DecideFn = std::function<bool(std::size_t index, double scalarValue)>;
+    /// Receives result `index`.
+    using TakeFn = std::function<void(std::size_t index, WeightedResult&& result)>;
+    /// Solves every weight vector (the sweeps as in solveMany), then visits the results in index order:
+    /// decide(k, optimal weighted value at x0) says whether result k needs its value vector, outcomes and
+    /// policy, and take(k, result) receives it before decide(k + 1) is asked, so a decision may depend on the
+    /// results taken before. On acyclic products a result not wanted carries only its weights and scalarValue
+    /// (the rest stays empty), which saves the policy work when the value alone decides; completed results
+    /// equal solve()'s. On cyclic products every result is complete.
+    void solveEach(const std::vector<std::vector<double>>& weights, const DecideFn& decide, const TakeFn& take) const;
     bool acyclic() const { return order_.has_value(); }
     /// Per objective, its least and greatest value at x0 over all policies: on acyclic products one backward
     /// pass that minimises and maximises every objective at once; otherwise two solves per objective.
@@ -104,8 +108,15 @@ class WeightedSolver {
     const detail::SweepCore& coreFor(const std::vector<std::vector<double>>& weights, std::size_t begin,
                                      std::size_t end) const;
     void finish(WeightedResult& res) const;
-    void solveAcyclic(const std::vector<std::vector<double>>& weights, std::size_t begin, std::size_t end,
-                      const CompleteFn& complete, std::vector<WeightedResult>& out) const;
+    /// One batch of up to 8 acyclic lanes: its core, each lane's core choice and value at x0 (defined in the .cpp).
+    struct Swept;
+    /// Runs `work(chunk)` for every batch of 8 weight vectors, on options_.threads threads.
+    void forEachChunk(std::size_t count, const std::function<void(std::size_t)>& work) const;
+    Swept sweep(const std::vector<std::vector<double>>& weights, std::size_t begin, std::size_t end) const;
+    /// The lexicographic tie pass for every lane of `swept` that still needs it (one sweep for all of them).
+    void resolveTies(Swept& swept) const;
+    /// The result of lane `lane` of `swept`, for weights w: value vector, outcomes and policy.
+    WeightedResult complete(const Swept& swept, std::size_t lane, const std::vector<double>& w) const;
     WeightedResult solveCyclic(const std::vector<double>& weights) const;
 
     const Product& product_;
