@@ -21,14 +21,17 @@ struct Vector<1> {
 template <>
 struct Vector<2> {
     typedef double type __attribute__((vector_size(16)));
+    typedef long long mask __attribute__((vector_size(16)));
 };
 template <>
 struct Vector<4> {
     typedef double type __attribute__((vector_size(32)));
+    typedef long long mask __attribute__((vector_size(32)));
 };
 template <>
 struct Vector<8> {
     typedef double type __attribute__((vector_size(64)));
+    typedef long long mask __attribute__((vector_size(64)));
 };
 
 template <std::size_t W>
@@ -111,11 +114,34 @@ template <std::size_t K, std::size_t W>
         std::memcpy(bestLane, best, sizeof bestLane);
         std::uint32_t* cs = &choice[i * K];
         double* vs = &value[i * K];
-        for (std::size_t k = 0; k < K; ++k) {
-            std::uint32_t pick = begin;
-            while (q[std::size_t(pick - begin) * K + k] < bestLane[k] - tol) ++pick;
-            cs[k] = pick;
-            vs[k] = q[std::size_t(pick - begin) * K + k];
+        if constexpr (W == 1) {
+            for (std::size_t k = 0; k < K; ++k) {
+                std::uint32_t pick = begin;
+                while (q[std::size_t(pick - begin) * K + k] < bestLane[k] - tol) ++pick;
+                cs[k] = pick;
+                vs[k] = q[std::size_t(pick - begin) * K + k];
+            }
+        } else {
+            // Per lane the lowest row within tol of the best, all lanes at once: a lane takes the first row whose
+            // value reaches best - tol (the same comparison as the scalar search, so the same row).
+            using Mask = typename Vector<W>::mask;
+            Mask pick[kChunks], done[kChunks] = {};
+            Lanes<W> val[kChunks] = {};
+            for (std::size_t h = 0; h < kChunks; ++h) pick[h] = Mask{} + begin;
+            for (std::uint32_t r = begin; r < end; ++r)
+                for (std::size_t h = 0; h < kChunks; ++h) {
+                    Lanes<W> qv;
+                    std::memcpy(&qv, &q[std::size_t(r - begin) * K + h * W], sizeof qv);
+                    const Mask reach = qv >= best[h] - tol;
+                    const Mask first = reach & ~done[h];
+                    pick[h] = first ? Mask{} + r : pick[h];
+                    val[h] = first ? qv : val[h];
+                    done[h] |= reach;
+                }
+            std::memcpy(vs, val, sizeof val);
+            long long picked[K];
+            std::memcpy(picked, pick, sizeof picked);
+            for (std::size_t k = 0; k < K; ++k) cs[k] = static_cast<std::uint32_t>(picked[k]);
         }
         if (optimal)
             for (std::uint32_t r = begin; r < end; ++r) {
