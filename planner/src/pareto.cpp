@@ -128,19 +128,22 @@ class LinearSupport {
         const std::size_t id = d_ + points_.size();
         points_.push_back(v);
         flat_.insert(flat_.end(), v.begin(), v.end());
-        std::vector<Corner> cut, kept;
+        std::vector<Corner> cut;
         near_.clear();
-        for (auto& c : corners_) {
+        std::size_t kept = 0;  // compacts the kept corners in place, in order
+        for (std::size_t i = 0; i < corners_.size(); ++i) {
+            Corner& c = corners_[i];
             const double above = dot(c.w, v) - c.u;
             if (above > kTight) {
                 cut.push_back(std::move(c));
-            } else {
-                if (above >= -kTight) c.active.push_back(id);  // the new hyperplane passes through this corner
-                if (above >= -kNear) near_.push_back(kept.size());
-                kept.push_back(std::move(c));
+                continue;
             }
+            if (above >= -kTight) c.active.push_back(id);  // the new hyperplane passes through this corner
+            if (above >= -kNear) near_.push_back(kept);
+            if (kept != i) corners_[kept] = std::move(c);
+            ++kept;
         }
-        corners_ = std::move(kept);
+        corners_.resize(kept);
         std::vector<std::size_t> pick(d_ - 1);
         for (const auto& c : cut) subsets(c.active, pick, 0, 0, id);
     }
