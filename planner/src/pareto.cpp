@@ -352,7 +352,10 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
         if (front.solves + batch.size() > options.maxSolves)
             throw LimitError("the exact front needs more than " + std::to_string(options.maxSolves) + " solves");
         // Only the weights that beat the surface by more than epsilon need their policy and value vector; the
-        // surface includes the points this round has added so far (results arrive in order).
+        // surface includes the points this round has added so far (results arrive in order). To decide which
+        // to complete the corner's height stands for the surface at round start (it may lie up to 1e-10 below
+        // it); whether a completed result adds a point is decided against the exact surface, so that a point
+        // is never added twice.
         std::vector<std::vector<double>> weights, added;
         std::vector<double> height;  // the surface at each weight when the round began
         for (const std::size_t i : batch) {
@@ -371,7 +374,7 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
                 cache.insert(weights[b], result.scalarValue);
                 if (result.value.empty()) return;
                 std::vector<double> v = project(result.value, front.freeObjectives);
-                if (dot(weights[b], v) - surface(b) <= options.epsilon) return;
+                if (dot(weights[b], v) - ls.surface(weights[b]) <= options.epsilon) return;
                 found.push_back(std::move(result));
                 ls.add(v);
                 added.push_back(std::move(v));

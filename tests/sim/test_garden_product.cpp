@@ -247,3 +247,23 @@ TEST_CASE("the dominance reduction on the garden: the same optima from a core of
         }
     }
 }
+
+TEST_CASE("deterministic bee, epsilon 0: the front's vertices cover every random-weight policy", "[paper]") {
+    // At epsilon 0 the front has thousands of tiny facets; a point found twice would make both copies fail the
+    // vertex test and open a hole in the front. No policy may beat the vertices by more than the certified gap.
+    const Garden det("garden.yaml");
+    const WeightedSolver solver(det.product, det.objectives);
+    poplar::planner::FrontOptions exact;
+    exact.epsilon = 0;
+    const auto front = poplar::planner::computeFront(solver, exact);
+    REQUIRE(front.vertices.size() > 2000);
+    for (const auto& r : poplar::planner::solveRandomWeights(solver, 100, 1)) {
+        double best = -1;
+        for (const auto& v : front.vertices) {
+            double s = 0;
+            for (std::size_t i = 0; i < 4; ++i) s += r.weights[i] * v.value[i];
+            best = std::max(best, s);
+        }
+        CHECK(r.scalarValue <= best + front.gap + 1e-12);
+    }
+}
