@@ -193,7 +193,15 @@ LpResult bestMargin(const Vec& v, const std::vector<Vec>& others, const Vec& lo,
     glp_smcp parm;
     glp_init_smcp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
-    if (glp_simplex(lp, &parm) != 0 || glp_get_status(lp) != GLP_OPT) {
+    auto optimal = [&] { return glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT; };
+    bool solved = optimal();
+    if (!solved) {  // a near-singular basis (vertices a hair apart): retry scaled, from a fresh basis
+        glp_scale_prob(lp, GLP_SF_AUTO);
+        glp_adv_basis(lp, 0);
+        parm.meth = GLP_DUALP;
+        solved = optimal();
+    }
+    if (!solved) {
         glp_delete_prob(lp);
         throw std::runtime_error("GLPK found no optimum");
     }
@@ -458,6 +466,7 @@ void printClaims(const PlanData& det, const PlanData& sto, const char* detPath) 
 }  // namespace
 
 int main(int argc, char** argv) {
+    glp_term_out(GLP_OFF);  // GLPK's scaling report would land in the tables
     if (argc < 3) {
         std::fprintf(stderr, "usage: %s DET_PLAN_JSON STO_PLAN_JSON [MORE_PLAN_JSON...]\n", argv[0]);
         return 2;
