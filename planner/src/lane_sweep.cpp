@@ -1,7 +1,6 @@
 #include "lane_sweep.h"
 
 #include <algorithm>
-#include <array>
 #include <cstring>
 #include <limits>
 
@@ -153,7 +152,7 @@ template <std::size_t K, std::size_t W>
     }
     LaneSweepResult out;
     for (std::size_t k = 0; k < lanes; ++k) {
-        if (c.root != SweepCore::kNone) {
+        if (c.root != SharedChoices::kNoSlot) {
             out.rootValue.push_back(value[std::size_t(c.root) * K + k]);
         } else {
             double v = 0.0;

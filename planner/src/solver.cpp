@@ -221,18 +221,24 @@ struct WeightedSolver::Swept {
     std::vector<detail::LaneMask> optimal;           // per core row: the lanes it is optimal in (tie lanes only)
 };
 
-void WeightedSolver::forEachChunk(std::size_t count, const std::function<void(std::size_t)>& work) const {
-    const std::size_t chunks = (count + detail::kMaxLanes - 1) / detail::kMaxLanes;
+std::size_t WeightedSolver::numChunks(std::size_t count) { return (count + detail::kMaxLanes - 1) / detail::kMaxLanes; }
+
+void WeightedSolver::forEachChunk(std::size_t count, const ChunkFn& work) const {
+    const std::size_t chunks = numChunks(count);
+    auto run = [&](std::size_t c) {
+        const std::size_t begin = c * detail::kMaxLanes;
+        work(c, begin, std::min(count, begin + detail::kMaxLanes));
+    };
     const std::size_t threads = std::min<std::size_t>(std::max<std::size_t>(1, options_.threads), chunks);
     if (threads <= 1) {
-        for (std::size_t c = 0; c < chunks; ++c) work(c);
+        for (std::size_t c = 0; c < chunks; ++c) run(c);
         return;
     }
     std::atomic<std::size_t> next{0};
     std::vector<std::thread> pool;
     for (std::size_t t = 0; t < threads; ++t)
         pool.emplace_back([&] {
-            for (std::size_t c; (c = next++) < chunks;) work(c);
+            for (std::size_t c; (c = next++) < chunks;) run(c);
         });
     for (auto& th : pool) th.join();
 }
@@ -240,9 +246,7 @@ void WeightedSolver::forEachChunk(std::size_t count, const std::function<void(st
 std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vector<double>>& weights) const {
     for (const auto& w : weights) POPLAR_ASSERT(w.size() == objectives_.size(), "one weight per objective");
     std::vector<WeightedResult> out(weights.size());
-    forEachChunk(weights.size(), [&](std::size_t chunk) {
-        const std::size_t begin = chunk * detail::kMaxLanes;
-        const std::size_t end = std::min(weights.size(), begin + detail::kMaxLanes);
+    forEachChunk(weights.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
         if (!order_) {
             for (std::size_t k = begin; k < end; ++k) out[k] = solveCyclic(weights[k]);
             return;
@@ -265,10 +269,9 @@ void WeightedSolver::solveEach(const std::vector<std::vector<double>>& weights, 
         return;
     }
     for (const auto& w : weights) POPLAR_ASSERT(w.size() == objectives_.size(), "one weight per objective");
-    std::vector<Swept> swept((weights.size() + detail::kMaxLanes - 1) / detail::kMaxLanes);
-    forEachChunk(weights.size(), [&](std::size_t chunk) {
-        const std::size_t begin = chunk * detail::kMaxLanes;
-        swept[chunk] = sweep(weights, begin, std::min(weights.size(), begin + detail::kMaxLanes));
+    std::vector<Swept> swept(numChunks(weights.size()));
+    forEachChunk(weights.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+        swept[chunk] = sweep(weights, begin, end);
     });
     for (std::size_t k = 0; k < weights.size(); ++k) {
         Swept& batch = swept[k / detail::kMaxLanes];

@@ -165,7 +165,7 @@ Policy productPolicy(const Product& product, const SweepCore& core, const std::v
 }
 
 std::vector<double> forwardOutcomes(const SweepCore& core, const std::vector<std::uint32_t>& coreChoice) {
-    if (core.root == SweepCore::kNone) return core.rootOutcomes;
+    if (core.root == SharedChoices::kNoSlot) return core.rootOutcomes;
     std::vector<double> outcomes(core.numClasses, 0.0);
     std::vector<double> mass(core.root + 1, 0.0);
     mass[core.root] = 1.0;

@@ -15,21 +15,20 @@
 namespace poplar::planner::detail {
 
 struct SweepCore {
-    static constexpr std::uint32_t kNone = UINT32_MAX;
     std::size_t numClasses = 0;
     // Core index = slot: choices->states[i] is core state i's product state (successors have smaller indices);
     // choices->base holds the dominating row of every fixed state. Every policy of the core shares it.
     std::shared_ptr<const SharedChoices> choices;
-    std::vector<std::uint32_t> groupStart;  // core state i owns core rows [groupStart[i], groupStart[i + 1])
-    std::vector<RowId> productRow;          // core row -> product row
-    std::vector<std::uint32_t> entryStart;  // core row r owns entries [entryStart[r], entryStart[r + 1])
-    std::vector<std::uint32_t> column;      // entry -> core index of the successor
-    std::vector<double> prob;               // entry -> probability
-    std::vector<std::uint32_t> massStart;   // core row r owns masses [massStart[r], massStart[r + 1])
-    std::vector<std::uint32_t> massClass;   // mass -> class
-    std::vector<double> mass;               // mass -> probability of ending in that class via fixed successors
-    std::uint32_t root = kNone;             // core index of x0; kNone when x0 is fixed
-    std::vector<double> rootOutcomes;       // the class distribution at x0 when it is fixed
+    std::vector<std::uint32_t> groupStart;        // core state i owns core rows [groupStart[i], groupStart[i + 1])
+    std::vector<RowId> productRow;                // core row -> product row
+    std::vector<std::uint32_t> entryStart;        // core row r owns entries [entryStart[r], entryStart[r + 1])
+    std::vector<std::uint32_t> column;            // entry -> core index of the successor
+    std::vector<double> prob;                     // entry -> probability
+    std::vector<std::uint32_t> massStart;         // core row r owns masses [massStart[r], massStart[r + 1])
+    std::vector<std::uint32_t> massClass;         // mass -> class
+    std::vector<double> mass;                     // mass -> probability of ending in that class via fixed successors
+    std::uint32_t root = SharedChoices::kNoSlot;  // core index of x0; kNoSlot when x0 is fixed
+    std::vector<double> rootOutcomes;             // the class distribution at x0 when it is fixed
 
     std::size_t size() const { return choices->states.size(); }
     std::size_t numRows() const { return productRow.size(); }

@@ -110,8 +110,11 @@ class WeightedSolver {
     void finish(WeightedResult& res) const;
     /// One batch of up to 8 acyclic lanes: its core, each lane's core choice and value at x0 (defined in the .cpp).
     struct Swept;
-    /// Runs `work(chunk)` for every batch of 8 weight vectors, on options_.threads threads.
-    void forEachChunk(std::size_t count, const std::function<void(std::size_t)>& work) const;
+    /// Batches of up to 8 of `count` weight vectors.
+    static std::size_t numChunks(std::size_t count);
+    using ChunkFn = std::function<void(std::size_t chunk, std::size_t begin, std::size_t end)>;
+    /// Runs `work` for every batch, on options_.threads threads; batch `chunk` is weights [begin, end).
+    void forEachChunk(std::size_t count, const ChunkFn& work) const;
     Swept sweep(const std::vector<std::vector<double>>& weights, std::size_t begin, std::size_t end) const;
     /// The lexicographic tie pass for every lane of `swept` that still needs it (one sweep for all of them).
     void resolveTies(Swept& swept) const;
