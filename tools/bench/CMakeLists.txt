@@ -10,7 +10,7 @@ target_link_libraries(bench_planner PRIVATE poplar::solve poplar::io poplar::gar
 target_compile_definitions(bench_planner PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(paper_tables paper_tables.cpp)
-target_link_libraries(paper_tables PRIVATE poplar::solve poplar::io nlohmann_json::nlohmann_json glpk::glpk)
+target_link_libraries(paper_tables PRIVATE poplar::solve poplar::io nlohmann_json::nlohmann_json)
 
 # Rollout throughput, physics and model engines (docs/benchmarks.md, "Rollouts").
 add_executable(bench_rollouts bench_rollouts.cpp)

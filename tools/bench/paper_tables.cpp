@@ -6,7 +6,6 @@
 // Every plan must hold random-weight policies and the exact front; the first two (deterministic and stochastic
 // bee) also the equal-weight policy, and the first the ten weight vectors of Table I. Further plans (e.g. fronts
 // at other epsilons) are added to the random-weight table. docs/paper-reproduction.md has the commands.
-#include <glpk.h>
 
 #include <algorithm>
 #include <array>
@@ -23,6 +22,7 @@
 #include <vector>
 
 #include "poplar/base/format.h"
+#include "poplar/solve/linear_program.h"
 #include "poplar/solve/pareto.h"
 
 namespace {
@@ -158,7 +158,7 @@ const Point& weightedFor(const PlanData& plan, const Vec& w, const char* path) {
 }
 
 // ---------------------------------------------------------------------------------------------------------------
-// Linear programs (GLPK): maximise t subject to w . (v - other_k) >= t for every other point, w in a box.
+// Linear programs: maximise t subject to w . (v - other_k) >= t for every other point, w in a box.
 
 struct LpResult {
     double t = 0;  // the best margin (weights normalised to sum 1)
@@ -167,50 +167,27 @@ struct LpResult {
 
 /// Columns w_1..w_n with bounds [lo_i, hi_i] and t free; when `simplex`, sum w = 1 as well.
 LpResult bestMargin(const Vec& v, const std::vector<Vec>& others, const Vec& lo, const Vec& hi, bool simplex) {
-    const int n = static_cast<int>(v.size());
-    glp_prob* lp = glp_create_prob();
-    glp_set_obj_dir(lp, GLP_MAX);
-    glp_add_cols(lp, n + 1);
-    for (int i = 0; i < n; ++i) glp_set_col_bnds(lp, i + 1, lo[i] == hi[i] ? GLP_FX : GLP_DB, lo[i], hi[i]);
-    glp_set_col_bnds(lp, n + 1, GLP_FR, 0, 0);
-    glp_set_obj_coef(lp, n + 1, 1.0);
-    std::vector<int> idx(n + 2);
-    std::vector<double> val(n + 2);
-    for (int i = 0; i <= n; ++i) idx[i + 1] = i + 1;
+    const std::size_t n = v.size();
+    using Bound = poplar::planner::LinearProgram::Bound;
+    poplar::planner::LinearProgram lp(n + 1);
+    for (std::size_t i = 0; i < n; ++i)
+        lp.setColumnBounds(i, lo[i] == hi[i] ? Bound::kFixed : Bound::kDouble, lo[i], hi[i]);
+    lp.setColumnBounds(n, Bound::kFree, 0, 0);
+    lp.setObjective(n, 1.0);
+    Vec row(n + 1);
     for (const Vec& o : others) {
-        const int row = glp_add_rows(lp, 1);
-        glp_set_row_bnds(lp, row, GLP_LO, 0, 0);
-        for (int i = 0; i < n; ++i) val[i + 1] = v[i] - o[i];
-        val[n + 1] = -1.0;
-        glp_set_mat_row(lp, row, n + 1, idx.data(), val.data());
+        for (std::size_t i = 0; i < n; ++i) row[i] = v[i] - o[i];
+        row[n] = -1.0;
+        lp.addRow(row, Bound::kLower, 0);
     }
-    if (simplex) {
-        const int row = glp_add_rows(lp, 1);
-        glp_set_row_bnds(lp, row, GLP_FX, 1, 1);
-        for (int i = 0; i < n; ++i) val[i + 1] = 1.0;
-        glp_set_mat_row(lp, row, n, idx.data(), val.data());
-    }
-    glp_smcp parm;
-    glp_init_smcp(&parm);
-    parm.msg_lev = GLP_MSG_OFF;
-    auto optimal = [&] { return glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT; };
-    bool solved = optimal();
-    if (!solved) {  // a near-singular basis (vertices a hair apart): retry scaled, from a fresh basis
-        glp_scale_prob(lp, GLP_SF_AUTO);
-        glp_adv_basis(lp, 0);
-        parm.meth = GLP_DUALP;
-        solved = optimal();
-    }
-    if (!solved) {
-        glp_delete_prob(lp);
-        throw std::runtime_error("GLPK found no optimum");
-    }
+    if (simplex) lp.addRow(Vec(n, 1.0), Bound::kFixed, 1, 1);
+    // A near-singular basis (vertices a hair apart) fails the first attempt: retry scaled, from a fresh basis.
+    if (!lp.solve() && !lp.solveScaled()) throw std::runtime_error("GLPK found no optimum");
     LpResult r;
     double sum = 0;
-    for (int i = 0; i < n; ++i) sum += glp_get_col_prim(lp, i + 1);
-    for (int i = 0; i < n; ++i) r.w.push_back(glp_get_col_prim(lp, i + 1) / sum);
-    r.t = glp_get_col_prim(lp, n + 1) / sum;
-    glp_delete_prob(lp);
+    for (std::size_t i = 0; i < n; ++i) sum += lp.value(i);
+    for (std::size_t i = 0; i < n; ++i) r.w.push_back(lp.value(i) / sum);
+    r.t = lp.value(n) / sum;
     return r;
 }
 
@@ -466,7 +443,6 @@ void printClaims(const PlanData& det, const PlanData& sto, const char* detPath) 
 }  // namespace
 
 int main(int argc, char** argv) {
-    glp_term_out(GLP_OFF);  // GLPK's scaling report would land in the tables
     if (argc < 3) {
         std::fprintf(stderr, "usage: %s DET_PLAN_JSON STO_PLAN_JSON [MORE_PLAN_JSON...]\n", argv[0]);
         return 2;

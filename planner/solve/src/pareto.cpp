@@ -1,7 +1,5 @@
 #include "poplar/solve/pareto.h"
 
-#include <glpk.h>
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -10,6 +8,7 @@
 
 #include "poplar/base/errors.h"
 #include "poplar/base/random.h"
+#include "poplar/solve/linear_program.h"
 
 namespace poplar::planner {
 
@@ -48,33 +47,6 @@ std::vector<WeightedResult> solveRandomWeights(const WeightedSolver& solver, std
 }
 
 namespace {
-
-/// GLPK problem owner.
-struct Lp {
-    glp_prob* p = glp_create_prob();
-    Lp() { glp_set_obj_dir(p, GLP_MAX); }
-    ~Lp() { glp_delete_prob(p); }
-    Lp(const Lp&) = delete;
-    Lp& operator=(const Lp&) = delete;
-    /// Adds a row with the given coefficients (columns 1..n) and bounds.
-    void addRow(const std::vector<double>& coef, int type, double lo, double hi) {
-        const int row = glp_add_rows(p, 1);
-        glp_set_row_bnds(p, row, type, lo, hi);
-        std::vector<int> idx{0};
-        std::vector<double> val{0.0};
-        for (std::size_t j = 0; j < coef.size(); ++j)
-            if (coef[j] != 0.0) idx.push_back(int(j) + 1), val.push_back(coef[j]);
-        glp_set_mat_row(p, row, int(idx.size()) - 1, idx.data(), val.data());
-    }
-    /// Solves; true when an optimal solution was found.
-    bool solve() {
-        glp_smcp parm;
-        glp_init_smcp(&parm);
-        parm.msg_lev = GLP_MSG_OFF;
-        parm.presolve = GLP_OFF;  // GLPK 5.0's presolver misreports some infeasible LPs as optimal
-        return glp_simplex(p, &parm) == 0 && glp_get_status(p) == GLP_OPT;
-    }
-};
 
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
     double s = 0.0;
@@ -404,26 +376,24 @@ Mixture mixtureFor(const Front& front, const std::vector<double>& target) {
                                    " of objective " + std::to_string(front.constantObjectives[k] + 1) +
                                    ", which is always " + std::to_string(front.constantValues[k]));
     const std::size_t m = front.vertices.size();
-    Lp lp;
-    glp_add_cols(lp.p, int(m));
+    LinearProgram lp(m);
     for (std::size_t j = 0; j < m; ++j) {
-        glp_set_col_bnds(lp.p, int(j) + 1, GLP_LO, 0.0, 0.0);
         double sum = 0.0;
         for (std::size_t i : front.freeObjectives) sum += front.vertices[j].value[i];
-        glp_set_obj_coef(lp.p, int(j) + 1, sum);
+        lp.setObjective(j, sum);
     }
-    lp.addRow(std::vector<double>(m, 1.0), GLP_FX, 1.0, 1.0);
+    lp.addRow(std::vector<double>(m, 1.0), LinearProgram::Bound::kFixed, 1.0, 1.0);
     for (std::size_t i : front.freeObjectives) {
         std::vector<double> row(m);
         for (std::size_t j = 0; j < m; ++j) row[j] = front.vertices[j].value[i];
-        lp.addRow(row, GLP_LO, target[i] - 1e-12, 0.0);
+        lp.addRow(row, LinearProgram::Bound::kLower, target[i] - 1e-12);
     }
     if (!lp.solve()) throw base::InputError("the target lies above the Pareto front: no policy achieves it");
     Mixture mix;
     mix.value.assign(n, 0.0);
     double total = 0.0;
     for (std::size_t j = 0; j < m; ++j) {
-        const double lambda = glp_get_col_prim(lp.p, int(j) + 1);
+        const double lambda = lp.value(j);
         if (lambda <= 1e-12) continue;
         mix.vertex.push_back(j);
         mix.weight.push_back(lambda);
