@@ -390,13 +390,16 @@ TEST_CASE("PDFA file errors name the file, the line and the problem", "[pdfa]") 
     }
     SECTION("not a map") { CHECK_THAT(fileError(dir, "- a\n- b\n", 1), Contains("expected a map")); }
     SECTION("unknown key") {
-        CHECK_THAT(fileError(dir, edited({}, {"colour: red"}), 19), Contains("unknown key 'colour'"));
+        CHECK_THAT(fileError(dir, edited({}, {"colour: red"}), 19),
+                   Contains("colour: unknown key (expected one of: propositions, states"));
     }
     SECTION("duplicate key") {
         CHECK_THAT(fileError(dir, edited({}, {"initial: q1"}), 19),
-                   Contains("duplicate key 'initial' (first on line 6)"));
+                   Contains("initial: duplicate key (first on line 6)"));
     }
-    SECTION("missing key") { CHECK_THAT(fileError(dir, edited({{6, ""}}), 1), Contains("missing key 'initial'")); }
+    SECTION("missing key") {
+        CHECK_THAT(fileError(dir, edited({{6, ""}}), 1), Contains("initial: missing required key"));
+    }
     SECTION("wrong type") {
         CHECK_THAT(fileError(dir, edited({{6, "initial: [q0]"}}), 6),
                    Contains("initial: expected a single value, not a list"));
@@ -419,9 +422,9 @@ TEST_CASE("PDFA file errors name the file, the line and the problem", "[pdfa]") 
     }
     SECTION("transition keys") {
         CHECK_THAT(fileError(dir, edited({{8, "  - {from: q0, guard: \"a\"}"}}), 8),
-                   Contains("transitions: missing key 'to'"));
+                   Contains("transitions[0].to: missing required key"));
         CHECK_THAT(fileError(dir, edited({{8, "  - {from: q0, guard: \"a\", to: q1, weight: 2}"}}), 8),
-                   Contains("transitions: unknown key 'weight'"));
+                   Contains("transitions[0].weight: unknown key (expected one of: from, guard, to)"));
     }
     SECTION("bad guard") {
         CHECK(fileError(dir, edited({{9, "  - {from: q0, guard: \"!a & c\", to: q2}"}}), 9)

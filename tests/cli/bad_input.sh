@@ -110,7 +110,7 @@ bad "$wide:5: garden.width: must be between 1 and 64, got 65" plan "$wide" "$out
 bad "$unknown:7: garden.depth: unknown key" plan "$unknown" "$out"
 bad "$inputs/deep.yaml:2: YAML nested too deeply" plan "$inputs/deep.yaml" "$out"
 bad "props21.pdfa.yaml:1: propositions: 21 propositions; at most 20 are supported" plan "$small" --pdfa "$inputs/props21.pdfa.yaml" "$out"
-bad "unknown-key.pdfa.yaml:6: unknown key 'colours'" plan "$small" --pdfa "$inputs/unknown-key.pdfa.yaml" "$out"
+bad "unknown-key.pdfa.yaml:6: colours: unknown key" plan "$small" --pdfa "$inputs/unknown-key.pdfa.yaml" "$out"
 bad "slow.pdfa.yaml:1: propositions: 20 propositions (1048576 labels) and guards of 401" plan "$small" --pdfa "$inputs/slow.pdfa.yaml" "$out"
 bad "huge.tra:1: the header declares 4000000000 states but the file has only 1 transitions" plan --tra "$inputs/huge.tra" --lab "$prism/small.lab" --pdfa "$example" "$out"
 bad "many.lab:1: more than 66 labels declared" plan --tra "$prism/small.tra" --lab "$inputs/many.lab" --pdfa "$example" "$out"

@@ -200,7 +200,7 @@ TEST_CASE("scenario values are range-checked", "[scenario]") {
           "dir/bad.yaml:11: sim.step_seconds: must be positive, got -1");
     CHECK(errorOf(withLine(0, "sim: {intended: 2}")) ==
           "dir/bad.yaml:11: sim.intended: must be a probability in [0, 1], got 2");
-    CHECK(errorOf(withLine(0, "name: again")) == "dir/bad.yaml:11: name: duplicate key");
+    CHECK(errorOf(withLine(0, "name: again")) == "dir/bad.yaml:11: name: duplicate key (first on line 1)");
     CHECK(errorOf("- a\n- b\n") == "dir/bad.yaml:1: expected a mapping, got a sequence");
 
     // At most 64 flower kinds.
@@ -212,7 +212,7 @@ TEST_CASE("scenario values are range-checked", "[scenario]") {
 
 TEST_CASE("loadScenario reports unreadable and invalid files by path", "[scenario]") {
     const std::string missing = kSource + "/tests/data/scenarios/no-such-file.yaml";
-    CHECK_THROWS_WITH(loadScenario(missing), missing + ": cannot open the scenario file");
+    CHECK_THROWS_WITH(loadScenario(missing), missing + ": cannot open the scenario file: No such file or directory");
     const std::string bad = kSource + "/tests/data/scenarios/unknown-key.yaml";
     CHECK_THROWS_WITH(loadScenario(bad), Catch::StartsWith(bad + ":7: bird.speed: unknown key"));
     try {

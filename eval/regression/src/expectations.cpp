@@ -1,7 +1,5 @@
 #include "poplar/regression/expectations.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -10,10 +8,13 @@
 #include <string_view>
 
 #include "poplar/base/errors.h"
+#include "poplar/base/yaml_reader.h"
 
 namespace poplar::eval {
 
 namespace {
+
+using base::YamlMap;
 
 std::string indexed(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
 
@@ -32,74 +33,17 @@ std::vector<double> normalised(const std::vector<ExpectedNumber>& weights) {
     return out;
 }
 
-YAML::Node loadYaml(const std::string& text, const std::string& source) {
-    try {
-        return YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-        throw base::InputError(base::SourceLocation{source, e.mark.line + 1, ""},
-                               "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
-    }
-}
-
-/// Reads typed values out of the `expect:` section; every failure names the file, the line and the dotted key.
-class Parser {
+/// The `expect:` section's values on top of the strict YAML reader: each number keeps the text it was written as.
+class Parser : public base::YamlReader {
   public:
-    Parser(std::string source, const planner::Pdfa& pdfa) : source_(std::move(source)), pdfa_(pdfa) {}
+    Parser(std::string source, const planner::Pdfa& pdfa) : YamlReader(std::move(source)), pdfa_(pdfa) {}
 
-    [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& problem) const {
-        throw base::InputError(base::SourceLocation{source_, at.Mark().line + 1, key}, problem);
+    ExpectedNumber expectedNumber(const YAML::Node& n, const std::string& key) const {
+        return {number(n, key), written(n)};
     }
 
-    /// The entries of a mapping whose keys must be among `allowed`, each at most once.
-    class Fields {
-      public:
-        Fields(const Parser& p, const YAML::Node& node, std::string key,
-               std::initializer_list<std::string_view> allowed)
-            : parser_(p), node_(node), key_(std::move(key)) {
-            if (!node.IsMap()) p.fail(node, key_, "expected a mapping, got " + kindOf(node));
-            std::vector<std::string> seen;
-            for (const auto& entry : node) {
-                const YAML::Node k = entry.first;
-                const std::string name = k.IsScalar() ? k.Scalar() : "";
-                if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
-                    p.fail(k, child(name), "unknown key (expected one of: " + joined(allowed, ", ") + ")");
-                if (std::find(seen.begin(), seen.end(), name) != seen.end()) p.fail(k, child(name), "duplicate key");
-                seen.push_back(name);
-            }
-        }
-        std::string child(const std::string& name) const { return key_ + "." + name; }
-        YAML::Node get(const std::string& name) const { return node_[name]; }
-        YAML::Node required(const std::string& name) const {
-            const YAML::Node n = get(name);
-            if (!n) parser_.fail(node_, child(name), "missing required key");
-            return n;
-        }
-        int line() const { return node_.Mark().line + 1; }
-
-      private:
-        const Parser& parser_;
-        const YAML::Node node_;  // const: looking up a missing key must not add it
-        std::string key_;
-    };
-
-    static std::string kindOf(const YAML::Node& n) {
-        if (!n || n.IsNull()) return "nothing";
-        if (n.IsSequence()) return "a sequence";
-        if (n.IsMap()) return "a mapping";
-        return "'" + n.Scalar() + "'";
-    }
-
-    ExpectedNumber number(const YAML::Node& n, const std::string& key) const {
-        double value = 0;
-        if (!isPlainScalar(n) || !YAML::convert<double>::decode(n, value) || !std::isfinite(value))
-            fail(n, key, "expected a finite number, got " + kindOf(n));
-        return {value, written(n)};
-    }
-
-    ExpectedNumber nonNegative(const YAML::Node& n, const std::string& key) const {
-        ExpectedNumber x = number(n, key);
-        if (x.value < 0) fail(n, key, "must not be negative, got " + n.Scalar());
-        return x;
+    ExpectedNumber expectedNonNegative(const YAML::Node& n, const std::string& key) const {
+        return {nonNegative(n, key), written(n)};
     }
 
     /// A decimal integer in [lo, hi].
@@ -132,7 +76,7 @@ class Parser {
         std::vector<ExpectedNumber> out;
         double sum = 0;
         for (std::size_t i = 0; i < n.size(); ++i) {
-            out.push_back(nonNegative(n[i], indexed(key, i)));
+            out.push_back(expectedNonNegative(n[i], indexed(key, i)));
             sum += out.back().value;
         }
         if (!(sum > 0)) fail(n, key, "the weights must have a positive sum");
@@ -156,7 +100,7 @@ class Parser {
             const auto c = static_cast<std::size_t>(it - names.begin());
             if (seen[c]) fail(k, key + "." + name, "duplicate key");
             seen[c] = true;
-            out.entries[c] = number(entry.second, key + "." + name);
+            out.entries[c] = expectedNumber(entry.second, key + "." + name);
         }
         for (std::size_t c = 0; c < names.size(); ++c)
             if (!seen[c]) fail(n, key + "." + names[c], "missing: every class needs an entry");
@@ -165,22 +109,18 @@ class Parser {
 
     Written written(const YAML::Node& n) const { return {n.Scalar(), n.Mark().line + 1}; }
 
-    void expectSequence(const YAML::Node& n, const std::string& key, const std::string& what) const {
+    void expectNonEmptyList(const YAML::Node& n, const std::string& key, const std::string& what) const {
         if (!n.IsSequence() || n.size() == 0)
             fail(n, key, "expected a non-empty list of " + what + ", got " + kindOf(n));
     }
 
   private:
-    // Numbers must be written unquoted: a quoted "12" is a string.
-    static bool isPlainScalar(const YAML::Node& n) { return n.IsScalar() && n.Tag() != "!"; }
-    std::string source_;
     const planner::Pdfa& pdfa_;
 };
 
 std::vector<SizeExpectation> readModel(const Parser& p, const YAML::Node& n) {
-    const Parser::Fields f(
-        p, n, "expect.model",
-        {keyOf(kModelSizes[0]), keyOf(kModelSizes[1]), keyOf(kModelSizes[2]), keyOf(kModelSizes[3])});
+    const YamlMap f(p, n, "expect.model",
+                    {keyOf(kModelSizes[0]), keyOf(kModelSizes[1]), keyOf(kModelSizes[2]), keyOf(kModelSizes[3])});
     std::vector<SizeExpectation> out;
     for (ModelSize s : kModelSizes)
         if (const YAML::Node v = f.get(keyOf(s))) out.push_back({s, p.count(v, f.child(keyOf(s)))});
@@ -189,11 +129,11 @@ std::vector<SizeExpectation> readModel(const Parser& p, const YAML::Node& n) {
 }
 
 PolicyExpectation readPolicy(const Parser& p, const YAML::Node& n, const std::string& key) {
-    const Parser::Fields f(p, n, key, {"weights", "tolerance", "value", "outcomes"});
+    const YamlMap f(p, n, key, {"weights", "tolerance", "value", "outcomes"});
     PolicyExpectation out;
     out.line = f.line();
     out.weights = p.weights(f.required("weights"), f.child("weights"));
-    if (const YAML::Node t = f.get("tolerance")) out.tolerance = p.nonNegative(t, f.child("tolerance"));
+    if (const YAML::Node t = f.get("tolerance")) out.tolerance = p.expectedNonNegative(t, f.child("tolerance"));
     if (const YAML::Node v = f.get("value")) out.value = p.classVector(v, f.child("value"));
     if (const YAML::Node o = f.get("outcomes")) out.outcomes = p.classVector(o, f.child("outcomes"));
     if (!out.value && !out.outcomes) p.fail(n, key, "needs `value` or `outcomes` (or both)");
@@ -201,11 +141,11 @@ PolicyExpectation readPolicy(const Parser& p, const YAML::Node& n, const std::st
 }
 
 FrontExpectation readFront(const Parser& p, const YAML::Node& n) {
-    const Parser::Fields f(p, n, "expect.front", {"epsilon", "vertices"});
+    const YamlMap f(p, n, "expect.front", {"epsilon", "vertices"});
     FrontExpectation out;
     out.line = f.line();
     const YAML::Node eps = f.required("epsilon");
-    out.epsilon = p.number(eps, f.child("epsilon"));
+    out.epsilon = p.expectedNumber(eps, f.child("epsilon"));
     if (!(out.epsilon.value > 0 && out.epsilon.value <= 1))
         p.fail(eps, f.child("epsilon"), "must be in (0, 1], got " + eps.Scalar());
     out.vertices = p.count(f.required("vertices"), f.child("vertices"), 1);
@@ -213,7 +153,7 @@ FrontExpectation readFront(const Parser& p, const YAML::Node& n) {
 }
 
 ValidationExpectation readValidation(const Parser& p, const YAML::Node& n, const std::string& key) {
-    const Parser::Fields f(p, n, key, {"engine", "seed", "rollouts", "alpha", "weights", "verdict"});
+    const YamlMap f(p, n, key, {"engine", "seed", "rollouts", "alpha", "weights", "verdict"});
     ValidationExpectation out;
     out.line = f.line();
     out.engineWritten = p.choice(f.required("engine"), f.child("engine"), {"physics", "model"});
@@ -221,12 +161,12 @@ ValidationExpectation readValidation(const Parser& p, const YAML::Node& n, const
     out.seed = p.count(f.required("seed"), f.child("seed"));
     out.rollouts = p.count(f.required("rollouts"), f.child("rollouts"), 1, kMaxValidationRollouts);
     if (const YAML::Node a = f.get("alpha")) {
-        out.alpha = p.number(a, f.child("alpha"));
+        out.alpha = p.expectedNumber(a, f.child("alpha"));
         if (!(out.alpha->value > 0 && out.alpha->value <= 0.5))
             p.fail(a, f.child("alpha"), "must be in (0, 0.5], got " + a.Scalar());
     }
     if (const YAML::Node w = f.get("weights")) {
-        p.expectSequence(w, f.child("weights"), "weight vectors [[w1, ...], ...]");
+        p.expectNonEmptyList(w, f.child("weights"), "weight vectors [[w1, ...], ...]");
         for (std::size_t i = 0; i < w.size(); ++i)
             out.weights.push_back(p.weights(w[i], indexed(f.child("weights"), i)));
     }
@@ -298,7 +238,7 @@ std::vector<std::vector<double>> ValidationExpectation::policies(std::size_t cla
 double ValidationExpectation::alphaValue() const { return alpha ? alpha->value : ValidationOptions{}.alpha; }
 
 std::optional<ExpectSection> findExpectSection(const std::string& yamlText, const std::string& sourceName) {
-    const auto found = locate(loadYaml(yamlText, sourceName), sourceName);
+    const auto found = locate(base::parseYaml(yamlText, sourceName), sourceName);
     if (!found) return std::nullopt;
     ExpectSection section;
     section.line = found->first.Mark().line + 1;
@@ -308,25 +248,25 @@ std::optional<ExpectSection> findExpectSection(const std::string& yamlText, cons
 
 std::optional<Expectations> parseExpectations(const std::string& yamlText, const std::string& sourceName,
                                               const planner::Pdfa& pdfa) {
-    const auto found = locate(loadYaml(yamlText, sourceName), sourceName);
+    const auto found = locate(base::parseYaml(yamlText, sourceName), sourceName);
     if (!found) return std::nullopt;
     const Parser p(sourceName, pdfa);
     const YAML::Node& n = found->second;
     if (!n.IsMap() || n.size() == 0)
         p.fail(found->first, "expect", "expected a mapping with at least one of model, policies, front, validation");
-    const Parser::Fields f(p, n, "expect", {"model", "policies", "front", "validation"});
+    const YamlMap f(p, n, "expect", {"model", "policies", "front", "validation"});
     Expectations e;
     e.file = sourceName;
     e.line = found->first.Mark().line + 1;
     if (const YAML::Node m = f.get("model")) e.sizes = readModel(p, m);
     if (const YAML::Node ps = f.get("policies")) {
-        p.expectSequence(ps, "expect.policies", "policies");
+        p.expectNonEmptyList(ps, "expect.policies", "policies");
         for (std::size_t i = 0; i < ps.size(); ++i)
             e.policies.push_back(readPolicy(p, ps[i], indexed("expect.policies", i)));
     }
     if (const YAML::Node fr = f.get("front")) e.front = readFront(p, fr);
     if (const YAML::Node vs = f.get("validation")) {
-        p.expectSequence(vs, "expect.validation", "validations");
+        p.expectNonEmptyList(vs, "expect.validation", "validations");
         for (std::size_t i = 0; i < vs.size(); ++i)
             e.validations.push_back(readValidation(p, vs[i], indexed("expect.validation", i)));
     }

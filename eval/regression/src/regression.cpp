@@ -1,16 +1,14 @@
 #include "poplar/regression/regression.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "poplar/base/errors.h"
+#include "poplar/base/text_file.h"
+#include "poplar/base/yaml_reader.h"
 #include "poplar/garden/garden_mdp.h"
 #include "poplar/garden/physics_executor.h"
 #include "poplar/io/pdfa_yaml.h"
@@ -29,23 +27,13 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::string readText(const std::string& file) {
-    if (fs::is_directory(file))
-        throw base::InputError(base::SourceLocation{file, 0, ""}, "is a folder, not a scenario file");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw base::InputError(base::SourceLocation{file, 0, ""}, "cannot open the scenario file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 /// A folder's YAML file is a scenario when its top level has a `garden` key; one that is not valid YAML is taken
 /// too, so that its error is reported rather than the file silently skipped.
 bool looksLikeScenario(const fs::path& file) {
     try {
-        const YAML::Node root = YAML::LoadFile(file.string());
+        const YAML::Node root = base::parseYaml(base::readTextFile(file), file.string());
         return root.IsMap() && root["garden"];
-    } catch (const YAML::Exception&) {
+    } catch (const base::InputError&) {
         return true;
     }
 }
@@ -118,7 +106,7 @@ std::vector<std::string> regressionFiles(const std::vector<std::string>& paths) 
 }
 
 RegressionCase loadRegressionCase(const std::string& file) {
-    std::string text = readText(file);
+    std::string text = base::readTextFile(file, "scenario file");
     sim::Scenario scenario = sim::parseScenario(text, file);
     if (scenario.preferences.empty())
         throw base::InputError(base::SourceLocation{file, 0, "preferences"},

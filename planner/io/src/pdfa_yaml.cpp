@@ -1,16 +1,11 @@
 #include "poplar/io/pdfa_yaml.h"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/yaml.h>
-
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <initializer_list>
-#include <iterator>
-#include <map>
+#include <string_view>
 #include <unordered_map>
+
+#include "poplar/base/errors.h"
+#include "poplar/base/text_file.h"
+#include "poplar/base/yaml_reader.h"
 
 namespace poplar::planner {
 
@@ -25,109 +20,49 @@ using NameIndex = std::unordered_map<std::string, std::uint32_t>;
 constexpr std::uint64_t kMaxTableEntries = std::uint64_t{1} << 24;
 constexpr std::uint64_t kMaxGuardEvaluations = std::uint64_t{1} << 26;
 
-int lineOf(const YAML::Node& node) { return node.Mark().line + 1; }
-
-std::string joined(std::initializer_list<const char*> words) {
-    std::string out;
-    for (const char* w : words) out += (out.empty() ? "" : ", ") + std::string(w);
-    return out;
-}
-
-/// Line `index` (from 0) of `text`, or "" when there is no such line.
-std::string lineText(const std::string& text, int index) {
-    std::size_t begin = 0;
-    for (int i = 0; i < index && begin != std::string::npos; ++i) {
-        begin = text.find('\n', begin);
-        if (begin != std::string::npos) ++begin;
-    }
-    if (index < 0 || begin == std::string::npos) return "";
-    return text.substr(begin, text.find('\n', begin) - begin);
-}
+using base::YamlMap;
+using base::YamlReader;
 
 /// Reads one PDFA document into a PdfaSpec, reporting problems with the file's line numbers.
 class PdfaReader {
   public:
-    explicit PdfaReader(const std::string& source) { spec_.source = source; }
+    explicit PdfaReader(const std::string& source) : reader_(source) { spec_.source = source; }
 
     Pdfa read(const std::string& text) {
-        YAML::Node root;
-        try {
-            root = YAML::Load(text);
-        } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is just "bad file"
-            throw base::InputError(base::SourceLocation{spec_.source, e.mark.line + 1, ""},
-                                   "YAML nested too deeply (" + std::to_string(e.depth()) + " levels)");
-        } catch (const YAML::Exception& e) {
-            const bool onGuard = lineText(text, e.mark.line).find("guard") != std::string::npos;
-            throw base::InputError(
-                base::SourceLocation{spec_.source, e.mark.line + 1, ""},
-                "YAML syntax error at column " + std::to_string(e.mark.column + 1) + ": " + e.msg +
-                    (onGuard ? " (quote guards: YAML reads '&', '|', '*' and a leading '!' as syntax)" : ""));
-        }
-        if (root.IsNull()) fail(root, "", "the file is empty; expected a map with keys " + allKeys());
-        if (!root.IsMap()) fail(root, "", "expected a map with keys " + allKeys());
-        const Fields fields =
-            readMap(root, "", {"propositions", "states", "initial", "transitions", "classes"}, {"better"});
+        const YAML::Node root = base::parseYaml(text, spec_.source, [](std::string_view line) {
+            return line.find("guard") == std::string_view::npos
+                       ? ""
+                       : "quote guards: YAML reads '&', '|', '*' and a leading '!' as syntax";
+        });
+        if (root.IsNull())
+            reader_.fail(root, "", std::string("the file is empty; expected a mapping with keys ") + kKeys);
+        const YamlMap top(reader_, root, "", {"propositions", "states", "initial", "transitions", "classes", "better"});
+        const YAML::Node propositions = top.required("propositions");
+        const YAML::Node states = top.required("states");
+        const YAML::Node initial = top.required("initial");
+        const YAML::Node transitions = top.required("transitions");
+        const YAML::Node classes = top.required("classes");
 
-        spec_.propositions = readNames(fields.at("propositions"), "propositions", spec_.propositionLines);
-        spec_.states = readNames(fields.at("states"), "states", spec_.stateLines);
-        const YAML::Node& classes = fields.at("classes");
+        spec_.propositions = readNames(propositions, "propositions", spec_.propositionLines);
+        spec_.states = readNames(states, "states", spec_.stateLines);
         readClassNames(classes);
         checkNames(spec_);  // before any name is looked up or any guard parsed
-        const NameIndex states = indexOf(spec_.states);
-        readClassStates(classes, states);
-        spec_.initial = lookup(states, fields.at("initial"), "initial", "state");
-        readTransitions(fields.at("transitions"), states);
-        if (auto it = fields.find("better"); it != fields.end()) readBetter(it->second, indexOf(spec_.classNames));
-        checkEnumerationSize(fields.at("propositions"));
+        const NameIndex stateIndex = indexOf(spec_.states);
+        readClassStates(classes, stateIndex);
+        spec_.initial = lookup(stateIndex, initial, "initial", "state");
+        readTransitions(transitions, stateIndex);
+        if (top.has("better")) readBetter(top.get("better"), indexOf(spec_.classNames));
+        checkEnumerationSize(propositions);
         return Pdfa(std::move(spec_));
     }
 
   private:
-    using Fields = std::map<std::string, YAML::Node>;
-
-    static std::string allKeys() {
-        return joined({"propositions", "states", "initial", "transitions", "classes", "better"});
-    }
+    static constexpr const char* kKeys = "propositions, states, initial, transitions, classes and optionally better";
 
     [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& problem) const {
-        throw base::InputError(base::SourceLocation{spec_.source, lineOf(at), key}, problem);
+        reader_.fail(at, key, problem);
     }
-
-    /// The entries of map `node`: unknown and duplicate keys are errors, every key of `required` must appear.
-    Fields readMap(const YAML::Node& node, const std::string& key, std::initializer_list<const char*> required,
-                   std::initializer_list<const char*> optional) const {
-        Fields fields;
-        std::map<std::string, int> lines;
-        for (auto it = node.begin(); it != node.end(); ++it) {
-            const std::string name = scalar(it->first, key);
-            bool known = false;
-            for (auto list : {required, optional})
-                for (const char* k : list) known = known || name == k;
-            if (!known)
-                fail(it->first, key,
-                     "unknown key '" + name + "' (expected " + joined(required) +
-                         (optional.size() > 0 ? ", optionally " + joined(optional) : "") + ")");
-            if (auto [at, inserted] = lines.emplace(name, lineOf(it->first)); !inserted)
-                fail(it->first, key, "duplicate key '" + name + "' (first on line " + std::to_string(at->second) + ")");
-            fields.emplace(name, it->second);
-        }
-        for (const char* k : required)
-            if (!fields.count(k)) fail(node, key, "missing key '" + std::string(k) + "'");
-        return fields;
-    }
-
-    /// A plain or quoted scalar; a custom YAML tag (an unquoted leading '!') is an error.
-    std::string scalar(const YAML::Node& node, const std::string& key) const {
-        if (!node.IsScalar())
-            fail(node, key,
-                 "expected a single value, not a " + std::string(node.IsMap()        ? "map"
-                                                                 : node.IsSequence() ? "list"
-                                                                                     : "null value"));
-        const std::string& tag = node.Tag();
-        if (tag != "?" && tag != "!" && tag != "tag:yaml.org,2002:str")
-            fail(node, key, "unexpected YAML tag '" + tag + "' (quote a value that starts with '!')");
-        return node.Scalar();
-    }
+    std::string scalar(const YAML::Node& node, const std::string& key) const { return reader_.scalar(node, key); }
 
     void requireList(const YAML::Node& node, const std::string& key) const {
         if (!node.IsSequence()) fail(node, key, "expected a list, e.g. [a, b]");
@@ -138,7 +73,7 @@ class PdfaReader {
         std::vector<std::string> names;
         for (const YAML::Node& item : node) {
             names.push_back(scalar(item, key));
-            lines.push_back(lineOf(item));
+            lines.push_back(YamlReader::lineOf(item));
         }
         return names;
     }
@@ -161,7 +96,7 @@ class PdfaReader {
         if (!node.IsMap()) fail(node, "classes", "expected a map from class names to lists of states");
         for (auto it = node.begin(); it != node.end(); ++it) {
             spec_.classNames.push_back(scalar(it->first, "classes"));
-            spec_.classLines.push_back(lineOf(it->first));
+            spec_.classLines.push_back(YamlReader::lineOf(it->first));
         }
     }
 
@@ -176,17 +111,20 @@ class PdfaReader {
 
     void readTransitions(const YAML::Node& node, const NameIndex& states) {
         requireList(node, "transitions");
-        for (const YAML::Node& item : node) {
-            if (!item.IsMap()) fail(item, "transitions", "expected a map {from: state, guard: \"...\", to: state}");
-            const Fields f = readMap(item, "transitions", {"from", "guard", "to"}, {});
+        for (std::size_t i = 0; i < node.size(); ++i) {
+            const YAML::Node item = node[i];
+            const std::string key = "transitions[" + std::to_string(i) + "]";
+            if (!item.IsMap()) fail(item, key, "expected a mapping {from: state, guard: \"...\", to: state}");
+            const YamlMap f(reader_, item, key, {"from", "guard", "to"});
             PdfaTransition& t = spec_.transitions.emplace_back();
-            t.line = lineOf(item);
-            t.from = lookup(states, f.at("from"), "from", "state");
-            t.to = lookup(states, f.at("to"), "to", "state");
-            const YAML::Node& guard = f.at("guard");
+            t.line = YamlReader::lineOf(item);
+            t.from = lookup(states, f.required("from"), f.child("from"), "state");
+            t.to = lookup(states, f.required("to"), f.child("to"), "state");
+            const YAML::Node guard = f.required("guard");
             t.guard =
-                Guard::parse(scalar(guard, "guard"), spec_.propositions,
-                             base::InputError::format(base::SourceLocation{spec_.source, lineOf(guard), ""}, "guard"));
+                Guard::parse(scalar(guard, f.child("guard")), spec_.propositions,
+                             base::InputError::format(base::SourceLocation{spec_.source, YamlReader::lineOf(guard), ""},
+                                                      f.child("guard")));
         }
     }
 
@@ -197,7 +135,7 @@ class PdfaReader {
                 fail(pair, "better", "expected a pair [preferred class, less preferred class]");
             spec_.better.emplace_back(lookup(classes, pair[0], "better", "class"),
                                       lookup(classes, pair[1], "better", "class"));
-            spec_.betterLines.push_back(lineOf(pair));
+            spec_.betterLines.push_back(YamlReader::lineOf(pair));
         }
     }
 
@@ -208,7 +146,7 @@ class PdfaReader {
         const std::uint64_t entries = spec_.states.size() * labels;
         std::uint64_t nodes = 0;
         for (const PdfaTransition& t : spec_.transitions) nodes += t.guard.size();
-        const base::SourceLocation at{spec_.source, lineOf(propositions), "propositions"};
+        const base::SourceLocation at{spec_.source, YamlReader::lineOf(propositions), "propositions"};
         const std::string what = std::to_string(bits) + " propositions (" + std::to_string(labels) + " labels)";
         if (entries > kMaxTableEntries)
             throw base::LimitError(at, what + " and " + std::to_string(spec_.states.size()) +
@@ -222,6 +160,7 @@ class PdfaReader {
                                            " are supported (use fewer propositions or shorter guards)");
     }
 
+    YamlReader reader_;
     PdfaSpec spec_;
 };
 
@@ -231,15 +170,6 @@ Pdfa parsePdfa(const std::string& yamlText, const std::string& sourceName) {
     return PdfaReader(sourceName).read(yamlText);
 }
 
-Pdfa loadPdfa(const std::string& path) {
-    const base::SourceLocation file{path, 0, ""};
-    if (std::filesystem::is_directory(path))
-        throw base::InputError(file, "cannot read the PDFA file: it is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw base::InputError(file, std::string("cannot open the PDFA file: ") + std::strerror(errno));
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw base::InputError(file, "cannot read the PDFA file");
-    return parsePdfa(text, path);
-}
+Pdfa loadPdfa(const std::string& path) { return parsePdfa(base::readTextFile(path, "PDFA file"), path); }
 
 }  // namespace poplar::planner

@@ -10,6 +10,7 @@
 
 #include "poplar/base/atomic_file.h"
 #include "poplar/base/errors.h"
+#include "poplar/base/text_file.h"
 
 namespace poplar::planner {
 
@@ -256,11 +257,7 @@ Policy parsePolicyJson(std::string_view text, const SparseModel& model, const st
 }
 
 Policy readPolicyJson(const std::filesystem::path& path, const SparseModel& model, const StateNameFn& name) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw base::InputError(base::SourceLocation{path.string(), 0, ""}, "cannot open the file");
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw base::InputError(base::SourceLocation{path.string(), 0, ""}, "cannot read the file");
-    return parsePolicyJson(text, model, path.string(), name);
+    return parsePolicyJson(base::readTextFile(path, "policy file"), model, path.string(), name);
 }
 
 }  // namespace poplar::planner

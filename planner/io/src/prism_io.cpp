@@ -11,6 +11,7 @@
 
 #include "poplar/base/atomic_file.h"
 #include "poplar/base/errors.h"
+#include "poplar/base/text_file.h"
 #include "poplar/io/prism_names.h"
 
 namespace poplar::planner {
@@ -397,14 +398,6 @@ std::vector<std::string> parseSta(std::string_view text, const std::string& file
     return names;
 }
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw base::InputError(base::SourceLocation{path, 0, ""}, "cannot open the file");
-    std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw base::InputError(base::SourceLocation{path, 0, ""}, "cannot read the file");
-    return content;
-}
-
 // ---------------------------------------------------------------------------------------------- export helpers
 
 void checkLabelNames(const std::vector<std::string>& names, const std::string& source) {
@@ -466,12 +459,12 @@ LabeledMdp parsePrism(const PrismText& text) {
 }
 
 LabeledMdp importPrism(const std::string& traPath, const std::string& labPath, const std::string& staPath) {
-    const std::string tra = readFile(traPath);
-    const std::string lab = readFile(labPath);
+    const std::string tra = base::readTextFile(traPath);
+    const std::string lab = base::readTextFile(labPath);
     PrismText text{tra, lab, std::nullopt, traPath, labPath, staPath};
     std::string sta;
     if (!staPath.empty()) {
-        sta = readFile(staPath);
+        sta = base::readTextFile(staPath);
         text.sta = sta;
     }
     return parsePrism(text);
