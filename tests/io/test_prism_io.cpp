@@ -298,6 +298,87 @@ TEST_CASE("PRISM import reports every malformed input with file and line", "[pri
                       Catch::Contains("/nonexistent/x.tra") && Catch::Contains("cannot open"));
 }
 
+TEST_CASE("PRISM import skips comment lines, as PRISM 4.9 and later write them", "[prism][comments]") {
+    // The same model with comments: PRISM's heading comments, free text, indented comments, comments in the body.
+    const std::string tra =
+        "# Transitions (MDP)\n# written by hand\n3 3 4\n0 0 1 0.5 a\n  # between lines\n"
+        "0 0 2 0.5 a\n0 1 2 1 b\n#1 0 0 1\n1 0 2 1\n";
+    const std::string lab = "# Labels\n0=\"init\" 1=\"deadlock\" 2=\"p\"\n# 1: 2\n0: 0\n2: 1 2\n";
+    const std::string sta = "# States\n(x)\n0:(0)\n# 1:(7)\n1:(1)\n2:(2)\n";
+    PrismText commented = textOf(tra, lab);
+    commented.sta = sta;
+    PrismText plain = textOf(kTra, kLab);
+    const std::string plainSta = "(x)\n0:(0)\n1:(1)\n2:(2)\n";
+    plain.sta = plainSta;
+    const LabeledMdp a = parsePrism(commented);
+    const LabeledMdp b = parsePrism(plain);
+    CHECK(a.numStates() == b.numStates());
+    CHECK(a.initial() == b.initial());
+    CHECK(a.propositions() == b.propositions());
+    CHECK(a.labels() == b.labels());
+    CHECK(a.stateNames() == b.stateNames());
+    REQUIRE(a.model().numRows() == b.model().numRows());
+    for (RowId r = 0; r < a.model().numRows(); ++r) {
+        CHECK(a.model().actionName(r) == b.model().actionName(r));
+        CHECK(entriesOf(a.model(), r) == entriesOf(b.model(), r));
+    }
+
+    // Errors give the line in the file, comments counted.
+    CHECK_THAT(parseError(textOf("# Transitions (MDP)\n3 3 5\n0 0 1 0.5 a\n0 0 2 0.5 a\n0 1 2 1 b\n1 0 2 1\n", kLab)),
+               Catch::Contains("bad.tra:2: the header declares 5 transitions"));
+    CHECK_THAT(parseError(textOf(kTra, "# Labels\n0=\"init\" 1=\"p\"\n#\n0: 0\n2: 5\n")),
+               Catch::Contains("bad.lab:5: unknown label index 5"));
+    CHECK_THAT(parseError(textOf("# Transitions (MDP)\n", kLab)), Catch::Contains("bad.tra:1: empty file"));
+
+    // A heading comment of another kind of PRISM file, or of another model type, says so.
+    CHECK_THAT(parseError(textOf("# Labels\n" + kTra, kLab)),
+               Catch::Contains("bad.tra:1: the comment '# Labels' marks PRISM's labels file, not a transitions file"));
+    CHECK_THAT(parseError(textOf("# Transitions (DTMC)\n3 4\n", kLab)),
+               Catch::Contains("bad.tra:1: the comment '# Transitions (DTMC)' marks another model type than MDP"));
+    CHECK_THAT(parseError(textOf(kTra, "# note\n# Transitions (MDP)\n" + kLab)),
+               Catch::Contains("bad.lab:2: the comment '# Transitions (MDP)' marks PRISM's transitions file, not a "
+                               "labels file"));
+    PrismText swapped = textOf(kTra, kLab);
+    swapped.sta = "# Reward structure \"r\"\n(x)\n0:(0)\n1:(1)\n2:(2)\n";
+    CHECK_THAT(parseError(swapped), Catch::Contains("bad.sta:1: the comment '# Reward structure \"r\"' marks "
+                                                    "PRISM's reward structure file, not a states file"));
+    // Other text after '#' is a free comment.
+    CHECK(parseError(textOf("# Transitions\n# Statesman\n" + kTra, kLab)).empty());
+}
+
+TEST_CASE("PRISM import reads the files PRISM 4.10 wrote for coin2 (K = 2)", "[prism][comments]") {
+    // tests/data/prism-coin2/README.md: written by PRISM 4.10.2-dev from its example consensus/coin2.nm.
+    const fs::path dir = fs::path(POPLAR_SOURCE_DIR) / "tests" / "data" / "prism-coin2";
+    const LabeledMdp mdp =
+        importPrism((dir / "coin2_K2.tra").string(), (dir / "coin2_K2.lab").string(), (dir / "coin2_K2.sta").string());
+    const SparseModel& m = mdp.model();
+    // 272 states and s_bot; the initial state is the one labelled init (counter 6, all zeros), not state 0.
+    REQUIRE(mdp.numStates() == 273);
+    CHECK(mdp.terminal() == 272);
+    CHECK(mdp.initial() == 120);
+    CHECK(mdp.stateName(120) == "(6,0,0,0,0)");
+    CHECK(mdp.propositions() ==
+          std::vector<std::string>{"finished", "all_coins_equal_0", "all_coins_equal_1", "agree"});
+    // 400 choices, 492 transitions, as in the header. The 8 lines with the action "done" are the self-loops of the
+    // 8 finished states (3, 20, 21, 23, 261, 266, 267, 271), which now end the run; every other choice is unnamed.
+    CHECK(m.numRows() == 400);
+    CHECK(m.numTransitions() == 492);
+    std::vector<StateId> ending;
+    for (StateId s = 0; s < 272; ++s)
+        for (RowId r = m.rowBegin(s); r < m.rowEnd(s); ++r) {
+            if (m.actionName(r) == "end") {
+                ending.push_back(s);
+                CHECK(entriesOf(m, r) == Entries{{272, 1.0}});
+            } else {
+                CHECK(m.actionName(r).empty());
+            }
+        }
+    CHECK(ending == std::vector<StateId>{3, 20, 21, 23, 261, 266, 267, 271});
+    // Line 3 of the .lab file: "0: 3 5", state 0 has all_coins_equal_0 and agree.
+    CHECK(mdp.label(0) == (bitOf(mdp, "all_coins_equal_0") | bitOf(mdp, "agree")));
+    for (StateId s : ending) CHECK((mdp.label(s) & bitOf(mdp, "finished")) != 0);
+}
+
 TEST_CASE("PRISM export then import keeps transitions, labels and optimal reachability", "[prism]") {
     for (std::uint64_t seed = 0; seed < 25; ++seed) {
         CounterRng rng(seed, 7);

@@ -97,6 +97,58 @@ std::string numberText(double v) {
     throw base::InputError(base::SourceLocation{file, line, ""}, problem);
 }
 
+/// The kinds of file that PRISM (4.9 and later) names in the comment heading each explicit file.
+constexpr std::string_view kFileKinds[] = {
+    "Transitions", "Labels", "States", "Observations", "Reward structure", "State rewards", "Transition rewards"};
+
+std::string lowerCase(std::string_view s) {
+    std::string out(s);
+    for (char& c : out)
+        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    return out;
+}
+
+/// A comment heading a file must not name another kind of PRISM file, nor, for transitions, another model type
+/// than `type`; other comments are free text.
+void checkHeadingComment(const std::string& file, const Line& line, std::string_view kind, std::string_view type) {
+    const std::string_view comment = trim(line.text);
+    const std::string_view text = trim(comment.substr(1));
+    for (std::string_view named : kFileKinds) {
+        if (text.substr(0, named.size()) != named) continue;
+        const std::string_view rest = text.substr(named.size());
+        if (!rest.empty() && rest.front() != ' ' && rest.front() != '(') continue;  // another word, e.g. "Statesman"
+        if (named != kind)
+            fail(file, line.number,
+                 "the comment " + inQuotes(comment) + " marks PRISM's " + lowerCase(named) + " file, not a " +
+                     lowerCase(kind) + " file");
+        const std::string_view given = trim(rest);
+        if (!type.empty() && !given.empty() && given != "(" + std::string(type) + ")")
+            fail(file, line.number,
+                 "the comment " + inQuotes(comment) + " marks another model type than " + std::string(type) +
+                     ": only an " + std::string(type) + " can be read (have PRISM export an " + std::string(type) +
+                     ")");
+        return;
+    }
+}
+
+/// The lines of a PRISM file that are not comments, numbered as in the file: PRISM skips every line whose first
+/// non-blank character is '#', and since 4.9 heads each file with one ("# Transitions (MDP)", "# Labels",
+/// "# States"). The comments before the first other line are checked by checkHeadingComment, so that a file of the
+/// wrong kind is reported as such rather than as a malformed header.
+std::vector<Line> contentLines(std::string_view text, const std::string& file, std::string_view kind,
+                               std::string_view type = "") {
+    std::vector<Line> out;
+    for (const Line& line : splitLines(text)) {
+        const std::string_view t = trim(line.text);
+        if (t.empty() || t.front() != '#') {
+            out.push_back(line);
+        } else if (out.empty()) {
+            checkHeadingComment(file, line, kind, type);
+        }
+    }
+    return out;
+}
+
 bool isIdentifier(std::string_view s) {
     auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
     auto digit = [](char c) { return c >= '0' && c <= '9'; };
@@ -147,17 +199,18 @@ void closeRow(const std::string& file, const TraRow& row, std::vector<TraEntry>&
 }
 
 Transitions parseTra(std::string_view text, const std::string& file) {
-    const std::vector<Line> lines = splitLines(text);
+    const std::vector<Line> lines = contentLines(text, file, "Transitions", "MDP");
     const std::string headerForm = "expected the header 'numStates numChoices numTransitions'";
     if (lines.empty()) fail(file, 1, "empty file: " + headerForm);
+    const int headLine = lines[0].number;
     const auto head = tokens(lines[0].text);
     std::optional<std::uint64_t> counts[3];
     if (head.size() == 3)
         for (int i = 0; i < 3; ++i) counts[i] = parseIndex(head[i]);
     if (head.size() != 3 || !counts[0] || !counts[1] || !counts[2])
-        fail(file, 1, "malformed header " + inQuotes(lines[0].text) + ": " + headerForm);
-    if (*counts[0] == 0) fail(file, 1, "the header declares 0 states");
-    if (*counts[0] >= UINT32_MAX - 1) fail(file, 1, "the header declares too many states for 32-bit indices");
+        fail(file, headLine, "malformed header " + inQuotes(lines[0].text) + ": " + headerForm);
+    if (*counts[0] == 0) fail(file, headLine, "the header declares 0 states");
+    if (*counts[0] >= UINT32_MAX - 1) fail(file, headLine, "the header declares too many states for 32-bit indices");
 
     Transitions t;
     t.numStates = static_cast<StateId>(*counts[0]);
@@ -223,16 +276,16 @@ Transitions parseTra(std::string_view text, const std::string& file) {
     // Checked before anything is allocated per state: a header may not declare many more states than the file's
     // transitions could ever touch (each state costs memory, also one that no line mentions).
     if (t.numStates - 1 > t.entries.size() + kMaxStatesWithoutTransitions)
-        fail(file, 1,
+        fail(file, headLine,
              "the header declares " + std::to_string(t.numStates) + " states but the file has only " +
                  std::to_string(t.entries.size()) + " transitions (at most " +
                  std::to_string(kMaxStatesWithoutTransitions) + " states more than transitions are accepted)");
     if (t.rows.size() != *counts[1])
-        fail(file, 1,
+        fail(file, headLine,
              "the header declares " + std::to_string(*counts[1]) + " choices but the file has " +
                  std::to_string(t.rows.size()));
     if (t.entries.size() != *counts[2])
-        fail(file, 1,
+        fail(file, headLine,
              "the header declares " + std::to_string(*counts[2]) + " transitions but the file has " +
                  std::to_string(t.entries.size()));
     return t;
@@ -263,8 +316,9 @@ StateId listedState(std::string_view stateText, const std::string& file, int ln,
 }
 
 Labels parseLab(std::string_view text, const std::string& file, StateId numStates) {
-    const std::vector<Line> lines = splitLines(text);
+    const std::vector<Line> lines = contentLines(text, file, "Labels");
     if (lines.empty()) fail(file, 1, "empty file: expected the label declarations 0=\"init\" 1=\"deadlock\" ...");
+    const int headLine = lines[0].number;
 
     // Declarations: index="name" ...
     constexpr int kInit = -1, kDeadlock = -2;
@@ -272,9 +326,9 @@ Labels parseLab(std::string_view text, const std::string& file, StateId numState
     std::string_view head = lines[0].text;
     std::size_t pos = 0, start = 0;  // scan position, start of the current declaration
     auto malformed = [&](const std::string& why) {
-        return base::InputError(base::SourceLocation{file, 1, ""}, "malformed label declaration at column " +
-                                                                       std::to_string(start + 1) + ": " + why +
-                                                                       " (expected index=\"name\" ...)");
+        return base::InputError(base::SourceLocation{file, headLine, ""}, "malformed label declaration at column " +
+                                                                              std::to_string(start + 1) + ": " + why +
+                                                                              " (expected index=\"name\" ...)");
     };
     for (;;) {
         while (pos < head.size() && isBlank(head[pos])) ++pos;
@@ -292,12 +346,12 @@ Labels parseLab(std::string_view text, const std::string& file, StateId numState
         if (name.empty()) throw malformed("empty label name");
         pos = close + 1;
         for (const auto& [i, n] : declared) {
-            if (i == *index) fail(file, 1, "label index " + std::to_string(i) + " is declared twice");
-            if (n == name) fail(file, 1, "label " + inQuotes(name) + " is declared twice");
+            if (i == *index) fail(file, headLine, "label index " + std::to_string(i) + " is declared twice");
+            if (n == name) fail(file, headLine, "label " + inQuotes(name) + " is declared twice");
         }
         declared.emplace_back(*index, std::move(name));
         if (declared.size() > kMaxPropositions + 2)  // early, so that a huge line is not checked pairwise
-            fail(file, 1,
+            fail(file, headLine,
                  "more than " + std::to_string(kMaxPropositions + 2) +
                      " labels declared: at most 64 propositions besides init and deadlock are supported");
     }
@@ -316,11 +370,11 @@ Labels parseLab(std::string_view text, const std::string& file, StateId numState
         }
     }
     if (out.propositions.size() > kMaxPropositions)
-        fail(file, 1,
+        fail(file, headLine,
              std::to_string(out.propositions.size()) +
                  " labels besides init and deadlock: at most 64 propositions are supported");
     if (std::none_of(declared.begin(), declared.end(), [](const auto& d) { return d.second == "init"; }))
-        fail(file, 1, "the label \"init\" is not declared (it marks the initial state)");
+        fail(file, headLine, "the label \"init\" is not declared (it marks the initial state)");
 
     out.labels.assign(numStates, 0);
     std::vector<int> listedOn(numStates, 0);
@@ -365,13 +419,14 @@ bool isValue(std::string_view v) {
 }
 
 std::vector<std::string> parseSta(std::string_view text, const std::string& file, StateId numStates) {
-    const std::vector<Line> lines = splitLines(text);
+    const std::vector<Line> lines = contentLines(text, file, "States");
+    const int headLine = lines.empty() ? 1 : lines[0].number;
     const std::string_view head = lines.empty() ? std::string_view() : trim(lines[0].text);
     if (head.size() < 2 || head.front() != '(' || head.back() != ')')
-        fail(file, 1, "malformed header " + inQuotes(head) + ": expected the variable names as (v1,v2,...)");
+        fail(file, headLine, "malformed header " + inQuotes(head) + ": expected the variable names as (v1,v2,...)");
     const auto vars = splitCommas(head.substr(1, head.size() - 2));
     for (std::string_view v : vars)
-        if (v.empty()) fail(file, 1, "empty variable name in the header");
+        if (v.empty()) fail(file, headLine, "empty variable name in the header");
 
     std::vector<std::string> names(numStates);
     std::vector<int> listedOn(numStates, 0);
