@@ -43,6 +43,14 @@ bad() {
     fi
 }
 
+# early ARGS...: like bad, and the error comes before any work: nothing was printed on stdout.
+early() {
+    bad "$@"
+    if [ -s "$work/stdout-$cases" ]; then
+        fail "poplar ${*:2}: worked before failing: $(head -c 200 "$work/stdout-$cases")"
+    fi
+}
+
 garden="$src/scenarios/garden.yaml"
 pdfa="$src/scenarios/garden.pdfa.yaml"
 prism="$src/tests/data/prism"
@@ -147,6 +155,18 @@ bad "$work/afile: output folder: it exists and is not a folder" plan "$small" --
 bad "$work/foreign: output folder: it is not empty and is not a poplar output folder" plan "$small" --out "$work/foreign"
 bad "$work/foreign: output folder: it is not empty" export "$small" --what mdp --out "$work/foreign"
 bad "the model name '../escaped' cannot name the default output folder" plan "$escape"
+# Output folders and files that cannot be created or written fail before the work, for every command.
+early "/dev/null/x: output folder: cannot create it: '/dev/null' is not a folder" plan "$small" --out /dev/null/x
+early "/proc/x: output folder: cannot create it: No such file or directory" validate "$small" --out /proc/x --rollouts 10
+early "/proc/x/y: output folder: cannot create '/proc/x'" simulate "$small" --out /proc/x/y --rollouts 10
+early "/dev/null/x: output folder: cannot create it: '/dev/null' is not a folder" export "$small" --out /dev/null/x
+early "/proc/x: output folder: cannot create it" export "$small" --format dot --out /proc/x
+early "/proc/x: output folder: cannot create it" plan "$small" --plot /proc/x/front.png "$out"
+early "/proc/x: output folder: cannot create it" render "$small" --out /proc/x/a.mp4
+early "/proc/x: output folder: cannot create it" render "$small" --grid 2 --out /proc/x/a.png
+early "/proc/x: output folder: cannot create it" render "$small" --frames /proc/x
+early "/proc/x: output folder: cannot create it" regress "$src/scenarios/garden-tiny.yaml" --junit /proc/x/junit.xml
+early "/dev/null/x: output folder: cannot create it" regress "$src/scenarios/garden-tiny.yaml" --json /dev/null/x/r.json
 [ "$(ls -A "$work/foreign")" = "notes.txt" ] || fail "the foreign folder was changed: $(ls -A "$work/foreign")"
 [ "$(cat "$work/afile")" = "a file" ] || fail "the file given as --out was changed"
 [ ! -e "$work/never" ] || fail "a failing run created the --out folder"
@@ -156,7 +176,7 @@ run 0 "" plan "$small" --out "$work/result"
 for f in .poplar-output plan.json; do [ -f "$work/result/$f" ] || fail "plan did not write $f"; done
 run 0 "" export "$small" --what mdp --out "$work/result"
 for f in mdp.tra mdp.lab mdp.sta; do [ -f "$work/result/$f" ] || fail "export did not write $f"; done
-ls -A "$work/result" | grep -q '\.tmp\.' && fail "temporary files left in $work/result"
+ls -A "$work/result" | grep -q '\.tmp\.\|probe' && fail "temporary files left in $work/result"
 mkdir -p "$work/empty"
 run 0 "" export "$small" --format dot --out "$work/empty"
 [ -f "$work/empty/.poplar-output" ] && [ -f "$work/empty/pdfa.dot" ] || fail "an empty folder was not used"

@@ -28,7 +28,7 @@ struct ExportOptions {
 };
 
 void run(const ExportOptions& o, const GlobalOptions& global) {
-    LoadedModel model = loadModel(o.model);
+    LoadedModel model = loadModel(o.model, [&](const LoadedModel& m) { checkOutputDir(outputDir(o.out, m.name())); });
     const std::filesystem::path dir = outputDir(o.out, model.name());
     const std::string base = o.what;
     if (o.format == "dot") {
@@ -44,7 +44,6 @@ void run(const ExportOptions& o, const GlobalOptions& global) {
     if (o.what == "mdp") {
         view = planner::explicitView(model.mdp());
     } else {
-        checkOutputDir(dir);  // before the long work rather than after it
         announceProduct(model.mdp(), *model.pdfa, o.maxStates, global.verbose);
         ProgressBar bar("product", global.quiet);
         planner::ProductOptions po;

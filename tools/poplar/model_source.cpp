@@ -22,26 +22,29 @@ std::string LoadedModel::name() const {
     return "model";
 }
 
-LoadedModel loadModel(const ModelOptions& o) {
+LoadedModel loadModel(const ModelOptions& o, const EarlyCheck& check) {
     LoadedModel m;
-    const auto start = std::chrono::steady_clock::now();
     if (!o.scenario.empty()) {
         if (!o.tra.empty() || !o.lab.empty() || !o.sta.empty())
             throw base::InputError("give either a scenario or --tra/--lab, not both");
         m.scenario = sim::loadScenario(o.scenario);
-        m.garden = std::make_unique<sim::GardenMdp>(*m.scenario);
     } else {
         if (o.tra.empty() || o.lab.empty())
             throw base::InputError("no model: give a scenario file, or --tra and --lab with --pdfa");
         if (o.pdfa.empty()) throw base::InputError("--tra/--lab need --pdfa (the preference automaton)");
-        m.imported = std::make_unique<planner::LabeledMdp>(planner::importPrism(o.tra, o.lab, o.sta));
     }
-    m.mdpSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string pdfaPath = o.pdfa.empty() ? m.scenario->preferences : o.pdfa;
     if (pdfaPath.empty())
         throw base::InputError(base::SourceLocation{o.scenario, 0, "preferences"},
                                "the scenario names no preference automaton; add the key or give --pdfa");
     m.pdfa = std::make_unique<planner::Pdfa>(planner::loadPdfa(pdfaPath));
+    if (check) check(m);
+    const auto start = std::chrono::steady_clock::now();
+    if (m.scenario)
+        m.garden = std::make_unique<sim::GardenMdp>(*m.scenario);
+    else
+        m.imported = std::make_unique<planner::LabeledMdp>(planner::importPrism(o.tra, o.lab, o.sta));
+    m.mdpSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return m;
 }
 

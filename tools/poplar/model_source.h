@@ -2,6 +2,7 @@
 // Where a command's model comes from: a garden scenario, or PRISM explicit files plus a PDFA.
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,7 +35,12 @@ struct LoadedModel {
     std::string name() const;
 };
 
-/// Loads per the options; throws InputError for a missing or conflicting source.
-LoadedModel loadModel(const ModelOptions& options);
+/// Checks a command's options against a model whose scenario and PDFA are read but whose MDP is not built yet
+/// (mdp() is not available): the output folder, option values that depend on the PDFA.
+using EarlyCheck = std::function<void(const LoadedModel&)>;
+
+/// Loads per the options: reads the scenario and the PDFA, runs `check` on them, then builds the garden MDP or
+/// imports the PRISM files. Throws InputError for a missing or conflicting source.
+LoadedModel loadModel(const ModelOptions& options, const EarlyCheck& check = {});
 
 }  // namespace poplar::cli

@@ -18,8 +18,15 @@ std::filesystem::path defaultOutputDir(const std::string& modelName);
 /// `out` when given, else defaultOutputDir(modelName).
 std::filesystem::path outputDir(const std::string& out, const std::string& modelName);
 
-/// Throws InputError naming `dir` when prepareOutputDir would refuse it: it exists but is not a folder, or it is a
-/// non-empty folder without the marker. No side effects; call it before long work so that it fails early.
+/// Throws InputError naming `dir` when files cannot be written into it: creates it (and its missing parents) when
+/// absent, creates and removes a probe file in it, then removes the folders it created, so it leaves nothing
+/// behind. For outputs outside an output folder (a video, a plot, a JUnit file), pass the file's folder ("" is the
+/// working folder).
+void probeWritableFolder(const std::filesystem::path& dir);
+
+/// Throws InputError naming `dir` when prepareOutputDir would refuse it (it exists but is not a folder, or it is a
+/// non-empty folder without the marker) or when it cannot be created or written (probeWritableFolder). Leaves no
+/// trace; every command calls it before its work so that a bad --out fails at once, not after the work.
 void checkOutputDir(const std::filesystem::path& dir);
 
 /// Makes `dir` ready for outputs: checkOutputDir, then creates it (and its parents) when missing and writes the

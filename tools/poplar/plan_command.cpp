@@ -75,9 +75,11 @@ void writePlot(const std::filesystem::path& file, const planner::Plan& plan, con
 }
 
 void run(const PlanCommandOptions& o, const GlobalOptions& global) {
-    LoadedModel model = loadModel(o.model);
+    LoadedModel model = loadModel(o.model, [&](const LoadedModel& m) {  // a bad --out or --plot fails at once
+        checkOutputDir(outputDir(o.out, m.name()));
+        if (!o.plot.empty()) probeWritableFolder(std::filesystem::path(o.plot).parent_path());
+    });
     const std::filesystem::path dir = outputDir(o.out, model.name());
-    checkOutputDir(dir);  // before the long work rather than after it
     std::printf("MDP: %u states, %zu transitions (built in %.3f s)\n", model.mdp().numStates(),
                 model.mdp().model().numTransitions(), model.mdpSeconds);
     planner::PlanRequest request = makeRequest(o.plan, *model.pdfa);

@@ -11,6 +11,7 @@
 
 #include "command.h"
 #include "exit_codes.h"
+#include "output_dir.h"
 #include "poplar/base/atomic_file.h"
 #include "poplar/regression/regression.h"
 #include "poplar/regression/regression_report.h"
@@ -51,11 +52,15 @@ void update(const eval::RegressionCase& c, const eval::Observed& observed) {
 }
 
 void run(const RegressOptions& o) {
+    for (const std::string& report : {o.junit, o.json})  // an unwritable report fails before the run
+        if (!report.empty()) probeWritableFolder(std::filesystem::path(report).parent_path());
     const std::vector<std::string> files =
         eval::regressionFiles(o.paths.empty() ? std::vector<std::string>{"scenarios"} : o.paths);
     // Every file and every expectation is read before anything runs, so that bad input fails fast.
     std::vector<eval::RegressionCase> cases;
     for (const std::string& file : files) cases.push_back(eval::loadRegressionCase(file));
+    if (o.update)  // the rewritten scenario replaces the old one through a temporary file in its folder
+        for (const eval::RegressionCase& c : cases) probeWritableFolder(std::filesystem::path(c.file).parent_path());
 
     eval::RegressionOptions ro;
     ro.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

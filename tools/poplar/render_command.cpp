@@ -126,8 +126,10 @@ double videoFps(const RenderCommandOptions& o, const sim::Scenario& scenario) {
     return o.fps > 0 ? o.fps : static_cast<double>(scenario.sim.physicsHz);
 }
 
-/// --out, or the default file in out/<model name>; refuses a bad extension, size or folder without side effects.
+/// --out, or the default file in out/<model name>; refuses a bad extension, size or folder (also --frames')
+/// without side effects.
 Target targetOf(const RenderCommandOptions& o, const LoadedModel& model, std::uint64_t seed, int width, int height) {
+    if (!o.frames.empty() && o.grid == 0) probeWritableFolder(o.frames);
     if (o.grid == 0 && o.out.empty() && !o.frames.empty()) return {};  // PNG frames only
     Target t;
     const std::string range = std::to_string(seed) + "-" + std::to_string(o.rollout);
@@ -139,6 +141,7 @@ Target targetOf(const RenderCommandOptions& o, const LoadedModel& model, std::ui
         t.defaultFolder = true;
     } else {
         t.file = o.out;
+        probeWritableFolder(t.file.parent_path());
     }
     if (o.grid > 0 && t.file.extension() != ".png")
         throw base::InputError(base::SourceLocation{t.file.string(), 0, "--out"},
@@ -199,11 +202,13 @@ void renderMovie(const Scene& scene, const RenderCommandOptions& o, const Target
 }
 
 void run(const RenderCommandOptions& o, const GlobalOptions& global) {
-    const LoadedModel model = loadModel(o.model);
-    if (!model.garden) throw base::InputError("render needs a garden scenario (PRISM models have no garden to draw)");
     const auto [width, height] = parseSize(o.size);
     const std::uint64_t seed = o.rolloutSeed.value_or(o.selection.plan.seed);
-    const Target target = targetOf(o, model, seed, width, height);
+    Target target;
+    const LoadedModel model = loadModel(o.model, [&](const LoadedModel& m) {  // bad options fail before the work
+        if (!m.scenario) throw base::InputError("render needs a garden scenario (PRISM models have no garden to draw)");
+        target = targetOf(o, m, seed, width, height);
+    });
     std::optional<SelectedPolicy> selected;
     {
         ProgressBar bar("plan", global.quiet);

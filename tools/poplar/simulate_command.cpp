@@ -109,12 +109,13 @@ void writePerRollout(const std::filesystem::path& path, const sim::RolloutSummar
 void run(const SimulateOptions& o, const GlobalOptions& global) {
     const Job& job = *global.job;
     const LoadedModel model = job.rootFirst([&] {
-        LoadedModel m = loadModel(o.model);
-        if (job.isRoot()) checkOutputDir(outputDir(o.out, m.name()));  // refuse a bad --out before the long work
-        return m;
+        return loadModel(o.model, [&](const LoadedModel& m) {  // bad options fail before the work
+            if (o.engine == "physics" && !m.scenario)
+                throw base::InputError(
+                    "--engine physics needs a garden scenario (PRISM models can only use --engine model)");
+            if (job.isRoot()) checkOutputDir(outputDir(o.out, m.name()));
+        });
     });
-    if (o.engine == "physics" && !model.garden)
-        throw base::InputError("--engine physics needs a garden scenario (PRISM models can only use --engine model)");
     std::optional<SelectedPolicy> selected;
     {
         ProgressBar bar("plan", global.quiet);

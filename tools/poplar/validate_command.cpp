@@ -152,12 +152,13 @@ void run(const ValidateOptions& o, const GlobalOptions& global) {
         return o.out.empty() ? defaultOutputDir(m.name()) / "validation" : std::filesystem::path(o.out);
     };
     const LoadedModel model = job.rootFirst([&] {
-        LoadedModel m = loadModel(o.model);
-        if (job.isRoot()) checkOutputDir(outputFolder(m));  // refuse a bad --out before the long work
-        return m;
+        return loadModel(o.model, [&](const LoadedModel& m) {  // bad options fail before the work
+            if (o.engine == "physics" && !m.scenario)
+                throw base::InputError(
+                    "--engine physics needs a garden scenario (PRISM models can only use --engine model)");
+            if (job.isRoot()) checkOutputDir(outputFolder(m));
+        });
     });
-    if (o.engine == "physics" && !model.garden)
-        throw base::InputError("--engine physics needs a garden scenario (PRISM models can only use --engine model)");
     const std::uint64_t rollouts = rolloutCount(o, model.pdfa->numClasses());
     Selection selection;
     {
