@@ -171,6 +171,49 @@ early "/dev/null/x: output folder: cannot create it" regress "$src/scenarios/gar
 [ "$(cat "$work/afile")" = "a file" ] || fail "the file given as --out was changed"
 [ ! -e "$work/never" ] || fail "a failing run created the --out folder"
 
+# Policy files: a policy saved by plan --write-policies plays as the planned one (the same predictions, the same
+# rollouts, the same pictures); a policy of another model, a wrong extension or contradicting options are refused.
+tiny="$src/scenarios/garden-tiny.yaml"
+run 0 "" plan "$small" --weights 1,2,3,4 --write-policies --out "$work/policies"
+run 0 "" plan "$tiny" --write-policies --out "$work/tiny-policies"
+saved="$work/policies/policy-weights-1"
+run 0 "" simulate "$small" --weights 1,2,3,4 --rollouts 300 --out "$work/sim-planned"
+run 0 "" simulate "$small" --policy-file "$saved.json" --rollouts 300 --out "$work/sim-json"
+run 0 "" simulate "$small" --policy-file "$saved.csv" --rollouts 300 --out "$work/sim-csv"
+run 0 "" simulate "$small" --policy-file "$saved.csv" --engine model --rollouts 2000 --out "$work/sim-csv-model"
+run 0 "" simulate "$small" --weights 1,2,3,4 --engine model --rollouts 2000 --out "$work/sim-planned-model"
+cases=$((cases + 1))
+python3 - "$work" <<'PY' || fail "simulate --policy-file differs from the planned policy"
+import json, sys
+w = sys.argv[1]
+def load(name):
+    return json.load(open("%s/%s/simulate.json" % (w, name)))
+for planned, saved in [("sim-planned", "sim-json"), ("sim-planned", "sim-csv"), ("sim-planned-model", "sim-csv-model")]:
+    a, b = load(planned), load(saved)
+    assert b["policy"]["source"] == "file", b["policy"]
+    for key in ("predicted_outcomes", "predicted_value"):
+        for name, value in a["policy"][key].items():
+            assert abs(b["policy"][key][name] - value) <= 1e-12, (saved, key, name, value, b["policy"][key][name])
+    assert a["counts"] == b["counts"], (saved, a["counts"], b["counts"])
+PY
+run 0 "" validate "$small" --policy-file "$saved.json" --rollouts 300 --out "$work/val-json"
+grep -q '"name": "file policy-weights-1.json"' "$work/val-json/report.json" || fail "validate --policy-file: no such policy in the report"
+run 0 "" render "$small" --weights 1,2,3,4 --grid 3 --size 320x180 --out "$work/render/planned.png"
+grep '^rollout' "$work/stdout-$cases" >"$work/render-planned.txt"
+run 0 "" render "$small" --policy-file "$saved.json" --grid 3 --size 320x180 --out "$work/render/saved.png"
+grep '^rollout' "$work/stdout-$cases" >"$work/render-saved.txt"
+[ -s "$work/render-saved.txt" ] && cmp -s "$work/render-planned.txt" "$work/render-saved.txt" ||
+    fail "render --policy-file replays other rollouts: $(cat "$work/render-saved.txt")"
+bad "policy-weights-1.json: num_states: the policy is for a model with" simulate "$small" --policy-file "$work/tiny-policies/policy-weights-1.json" "$out"
+bad "(a policy for another model" validate "$small" --policy-file "$work/tiny-policies/policy-weights-1.json" "$out"
+bad "policy-weights-1.csv:2: name: state 0 is named" render "$small" --policy-file "$work/tiny-policies/policy-weights-1.csv" --out "$work/never/a.mp4"
+bad "policy-weights-1.csv:2: name: state 0 is named" simulate "$tiny" --policy-file "$saved.csv" "$out"
+bad "--policy-file: File does not exist" simulate "$small" --policy-file "$inputs/missing.json" "$out"
+cp "$saved.json" "$inputs/policy.txt"
+early "policy.txt: --policy-file: expected a policy file written by plan --write-policies (.json or .csv)" simulate "$small" --policy-file "$inputs/policy.txt" "$out"
+early "--policy-file runs a saved policy: give it without --weights" validate "$small" --policy-file "$saved.json" --front "$out"
+early "--policy-file runs a saved policy" simulate "$small" --policy-file "$saved.json" --policy 2 "$out"
+
 # Good runs: a new folder gets the outputs and the marker; it can be reused; no temporary file stays behind.
 run 0 "" plan "$small" --out "$work/result"
 for f in .poplar-output plan.json; do [ -f "$work/result/$f" ] || fail "plan did not write $f"; done

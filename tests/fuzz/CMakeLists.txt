@@ -6,7 +6,8 @@ set(POPLAR_FUZZ_TARGETS
     "pdfa,planner_inputs.h,feedPdfa,poplar::io"
     "guard,planner_inputs.h,feedGuard,poplar::io"
     "prism,planner_inputs.h,feedPrism,poplar::io"
-    "policy,planner_inputs.h,feedPolicy,poplar::io")
+    "policy,planner_inputs.h,feedPolicy,poplar::io"
+    "policy_csv,planner_inputs.h,feedPolicyCsv,poplar::io")
 
 add_custom_target(fuzz)
 foreach(entry IN LISTS POPLAR_FUZZ_TARGETS)

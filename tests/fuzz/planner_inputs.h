@@ -67,4 +67,10 @@ inline void feedPolicy(std::string_view input) {
     planner::parsePolicyJson(input, policyModel(), "<fuzz>", name);
 }
 
+/// Policy CSV against policyModel(), with the same names.
+inline void feedPolicyCsv(std::string_view input) {
+    const planner::StateNameFn name = [](planner::StateId s) { return "s" + std::to_string(s); };
+    planner::parsePolicyCsv(input, policyModel(), "<fuzz>", name);
+}
+
 }  // namespace poplar::fuzz

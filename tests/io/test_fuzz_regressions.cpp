@@ -68,6 +68,10 @@ TEST_CASE("saved fuzz inputs: policy JSON is parsed or rejected with InputError"
     CHECK(replayAll("policy", fuzz::feedPolicy) == 2);
 }
 
+TEST_CASE("saved fuzz inputs: policy CSV is parsed or rejected with InputError", "[fuzz][policy]") {
+    CHECK(replayAll("policy_csv", fuzz::feedPolicyCsv) == 2);
+}
+
 TEST_CASE("saved fuzz inputs: PDFA files are parsed or rejected with InputError", "[fuzz][pdfa]") {
     CHECK(replayAll("pdfa", fuzz::feedPdfa) == 3);
 }

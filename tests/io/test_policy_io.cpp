@@ -1,4 +1,4 @@
-// Policy files: JSON written and read back, CSV written; validation of a read policy against its model.
+// Policy files: JSON and CSV written and read back; validation of a read policy against its model.
 
 #include <unistd.h>
 
@@ -212,4 +212,94 @@ TEST_CASE("Policy CSV has one row per non-goal state with quoted names", "[polic
     std::ostringstream det;
     writePolicyCsv(det, m, Policy::deterministic(m, {2, 3, 5, 0}), {});
     CHECK(det.str() == "state,name,actions,choices,probabilities\n0,0,N,2,1.0\n1,1,stop,0,1.0\n2,2,stop,1,1.0\n");
+}
+
+namespace {
+
+std::string csvOf(const SparseModel& m, const Policy& p, const StateNameFn& name = nameOf) {
+    std::ostringstream out;
+    writePolicyCsv(out, m, p, name);
+    return out.str();
+}
+
+std::string csvError(const std::string& text, const StateNameFn& name = nameOf) {
+    try {
+        parsePolicyCsv(text, testModel(), "pol.csv", name);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST_CASE("Policy CSV reads back exactly what was written", "[policy-io]") {
+    const SparseModel m = testModel();
+    const std::string text = csvOf(m, stochasticPolicy());
+    CHECK(rowProbs(m, parsePolicyCsv(text, m, "pol.csv", nameOf)) == rowProbs(m, stochasticPolicy()));
+    CHECK(rowProbs(m, parsePolicyCsv(text, m, "pol.csv")) == rowProbs(m, stochasticPolicy()));
+    // Without names the writer puts the state number in the name column; that reads back with names checked too.
+    const Policy det = Policy::deterministic(m, {2, 3, 5, 0});
+    CHECK(rowProbs(m, parsePolicyCsv(csvOf(m, det, {}), m, "det.csv", nameOf)) == rowProbs(m, det));
+    // Probabilities that are not short decimals: the writer's shortest round-trip form reads back exactly.
+    const Policy odd = Policy::stochastic(m, {1.0 / 3, 2.0 / 3, 0.0, 1.0, 1e-7, 1 - 1e-7});
+    CHECK(rowProbs(m, parsePolicyCsv(csvOf(m, odd), m, "odd.csv", nameOf)) == rowProbs(m, odd));
+    // CRLF line ends, and no line break after the last row.
+    std::string crlf;
+    for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    crlf.resize(crlf.size() - 2);
+    CHECK(rowProbs(m, parsePolicyCsv(crlf, m, "pol.csv", nameOf)) == rowProbs(m, stochasticPolicy()));
+
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("poplar-policy-" + std::to_string(::getpid()) + ".csv");
+    writePolicyCsv(path, m, stochasticPolicy(), nameOf);
+    CHECK(rowProbs(m, readPolicyCsv(path, m, nameOf)) == rowProbs(m, stochasticPolicy()));
+    std::filesystem::remove(path);
+    CHECK_THROWS_WITH(readPolicyCsv(path, m), Catch::Contains(path.string()) && Catch::Contains("cannot open"));
+}
+
+TEST_CASE("Policy CSV problems are InputErrors naming the file, the line, the column and the problem", "[policy-io]") {
+    const std::string header = "state,name,actions,choices,probabilities\n";
+    const std::string s1 = "1,\"(s1, q0)\",stop,0,1.0\n", s2 = "2,\"(say \"\"hi\"\", q1)\",W;stop,0;1,0.1;0.9\n";
+    const std::string s0 = "0,\"(s0, q0)\",N;E,0;1,0.25;0.75\n";
+    struct Case {
+        std::string text, expected;
+    };
+    const std::vector<Case> cases = {
+        {"", "pol.csv:1: expected the header state,name,actions,choices,probabilities"},
+        {"state,name\n" + s0, "pol.csv:1: expected the header"},
+        {header + "0,\"(s0, q0)\",N;E,0;1\n", "pol.csv:2: expected 5 fields, got 4"},
+        {header + "x,\"(s0, q0)\",N;E,0;1,0.25;0.75\n", "pol.csv:2: state: 'x' is not a non-negative integer"},
+        {header + "-1,\"(s0, q0)\",N;E,0;1,0.25;0.75\n", "pol.csv:2: state: '-1' is not a non-negative integer"},
+        {header + s0 + s1 + "9,a,W,0,1\n", "pol.csv:4: state: unknown state 9 (the model has 4 states)"},
+        {header + s0 + s1 + "3,a,W,0,1\n", "pol.csv:4: state: state 3 '(s3, q0)' has no choices (a goal state)"},
+        {header + s0 + s0, "pol.csv:3: state: state 0 has a second entry"},
+        {header + s0 + s2, "pol.csv: state 1 '(s1, q0)' has choices but no entry (a policy for another model?)"},
+        {header + "0,\"(s0, q1)\",N;E,0;1,0.25;0.75\n",
+         "pol.csv:2: name: state 0 is named '(s0, q1)' in the file but '(s0, q0)' in the model (a policy for another "
+         "model?)"},
+        {header + "0,\"(s0, q0)\",N;E,0,0.25;0.75\n",
+         "pol.csv:2: probabilities: 2 actions, 1 choices and 2 probabilities: expected as many of each"},
+        {header + "0,\"(s0, q0)\",N;E,0;7,0.25;0.75\n", "pol.csv:2: choices: unknown choice 7 of state 0"},
+        {header + "0,\"(s0, q0)\",N;W,0;1,0.25;0.75\n",
+         "pol.csv:2: actions: choice 1 of state 0 '(s0, q0)' is action 'E', not 'W'"},
+        {header + "0,\"(s0, q0)\",N;N,0;0,0.25;0.75\n",
+         "pol.csv:2: probabilities: choice 0 of state 0 is listed twice"},
+        {header + "0,\"(s0, q0)\",N;E,0;1,0.25;x\n", "pol.csv:2: probabilities: 'x' is not a number"},
+        {header + "0,\"(s0, q0)\",N;E,0;1,-0.25;1.25\n",
+         "pol.csv:2: probabilities: probability -0.25 is not in [0, 1]"},
+        {header + "0,\"(s0, q0)\",N;E,0;1,0.25;0.5\n",
+         "pol.csv:2: probabilities: the probabilities of state 0 '(s0, q0)' sum to 0.75, not 1"},
+        {header + "0,\"(s0, q0),N;E,0;1,0.25;0.75\n", "pol.csv:2: a quoted field is not closed"},
+        {header + "0,\"(s0, q0)\"x,N;E,0;1,0.25;0.75\n", "pol.csv:2: text after the closing quote of a field"},
+        {header + "0,(s0\"q0),N;E,0;1,0.25;0.75\n", "pol.csv:2: a quote inside an unquoted field"},
+        {header + s0 + "\n" + s1 + s2, "pol.csv:3: expected 5 fields, got 1"},
+    };
+    for (const Case& c : cases) {
+        INFO(c.text);
+        CHECK_THAT(csvError(c.text), Catch::Contains(c.expected));
+    }
+    // A quoted line break moves the numbers of the following lines (names are not checked here).
+    CHECK_THAT(csvError(header + s0 + "1,\"(s1,\nq0)\",stop,0,1.0\n" + "2,x,W,0,2\n", {}),
+               Catch::Contains("pol.csv:5: probabilities: probability 2 is not in [0, 1]"));
 }

@@ -8,6 +8,7 @@
 #include "model_source.h"
 #include "output_dir.h"
 #include "plan_options.h"
+#include "policy_file.h"
 #include "poplar/base/atomic_file.h"
 #include "poplar/base/format.h"
 #include "poplar/io/policy_io.h"
@@ -47,9 +48,7 @@ void printTable(const planner::Plan& plan) {
 }
 
 void writePolicies(const std::filesystem::path& dir, const planner::Plan& plan, const LoadedModel& model) {
-    auto name = [&](planner::StateId x) {
-        return planner::productStateName(plan.product, model.mdp(), *model.pdfa, x);
-    };
+    const planner::StateNameFn name = productStateNames(plan.product, model);
     auto write = [&](const std::string& stem, const planner::Policy& policy) {
         planner::writePolicyJson(dir / (stem + ".json"), plan.product.model, policy, name);
         planner::writePolicyCsv(dir / (stem + ".csv"), plan.product.model, policy, name);

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "number_list.h"
+#include "policy_file.h"
 #include "poplar/base/errors.h"
 #include "poplar/solve/pareto.h"
 #include "poplar/solve/plan.h"
@@ -103,6 +104,17 @@ void selectIndexed(SelectedPolicy& sel, std::size_t requested) {
     }
 }
 
+void selectFile(SelectedPolicy& sel, const LoadedModel& model, const std::string& file) {
+    PolicyFromFile loaded = loadPolicyFile(file, sel.plan.product, sel.plan.objectives, model);
+    sel.source = "file";
+    sel.name = "file " + std::filesystem::path(file).filename().string();
+    sel.path = file;
+    sel.outcomes = loaded.prediction.outcomes;
+    sel.value = loaded.prediction.value;
+    sel.components = {std::move(loaded.policy)};
+    sel.componentWeights = {1.0};
+}
+
 nlohmann::json perName(const std::vector<std::string>& names, const std::vector<double>& values) {
     nlohmann::json j = nlohmann::json::object();
     for (std::size_t i = 0; i < values.size(); ++i) j[names[i]] = values[i];
@@ -123,10 +135,28 @@ void addPolicySelectionOptions(CLI::App& cmd, PolicySelectionOptions& o) {
     cmd.add_flag("--memoryless", o.memoryless,
                  "With --mixture: play it as one stochastic memoryless policy with the same state-action "
                  "frequencies instead of drawing a vertex policy per rollout");
+    cmd.add_option("--policy-file", o.policyFile,
+                   "Run a policy saved by plan --write-policies (policy-*.json or .csv) instead of planning one; it "
+                   "must be for this model's product")
+        ->check(CLI::ExistingFile);
 }
 
-planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress) {
+void checkSelection(const PolicySelectionOptions& o) {
+    const bool mixture = !o.mixture.empty();
+    if (mixture && o.policy != 0) throw base::InputError("give either --policy or --mixture, not both");
+    if (o.memoryless && !mixture) throw base::InputError("--memoryless needs --mixture");
+    if (o.policyFile.empty()) return;
+    if (!o.plan.weights.empty() || o.plan.random != 0 || o.plan.front || o.policy != 0 || mixture)
+        throw base::InputError(
+            "--policy-file runs a saved policy: give it without --weights, --random, --front, --policy and "
+            "--mixture");
+    checkPolicyFileName(o.policyFile);
+}
+
+planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress,
+                      bool policies) {
     planner::PlanRequest request = makeRequest(options, *model.pdfa);
+    if (!policies) request.weights.clear();  // the product and objectives only
     request.productOptions.progress = progress;
     request.frontOptions.progress = progress;
     return planner::makePlan(model.mdp(), *model.pdfa, request, model.mdpSeconds);
@@ -135,16 +165,19 @@ planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, cons
 SelectedPolicy selectPolicy(const LoadedModel& model, const PolicySelectionOptions& o,
                             const planner::ProgressFn& progress) {
     const bool mixture = !o.mixture.empty();
-    if (mixture && o.policy != 0) throw base::InputError("give either --policy or --mixture, not both");
-    if (o.memoryless && !mixture) throw base::InputError("--memoryless needs --mixture");
     PlanOptions planOptions = o.plan;
     planOptions.front |= mixture;
     SelectedPolicy sel;
-    sel.plan = planFor(model, planOptions, progress);
-    if (mixture)
-        selectMixture(sel, o.mixture, o.memoryless);
-    else
-        selectIndexed(sel, o.policy);
+    if (!o.policyFile.empty()) {
+        sel.plan = planFor(model, planOptions, progress, false);
+        selectFile(sel, model, o.policyFile);
+    } else {
+        sel.plan = planFor(model, planOptions, progress);
+        if (mixture)
+            selectMixture(sel, o.mixture, o.memoryless);
+        else
+            selectIndexed(sel, o.policy);
+    }
     return sel;
 }
 
@@ -161,6 +194,7 @@ nlohmann::json SelectedPolicy::toJson(const planner::Pdfa& pdfa) const {
                         {"weights", weights},
                         {"predicted_outcomes", perName(pdfa.classNames(), outcomes)},
                         {"predicted_value", perName(plan.objectives.names, value)}};
+    if (source == "file") j["file"] = path;
     if (source == "mixture") {
         std::vector<std::size_t> numbers;
         for (std::size_t v : mixtureVertices) numbers.push_back(v + 1);

@@ -1,7 +1,8 @@
 #pragma once
 // Which single policy a command runs (simulate, validate, render): the plan options of `plan` (--weights,
-// --random K --seed S, --front) plus --policy K (1-based, as numbered in plan's table) and --mixture t1,...,tN (a
-// target point on the exact front, reached by a mixture of vertex policies).
+// --random K --seed S, --front) plus --policy K (1-based, as numbered in plan's table), --mixture t1,...,tN (a
+// target point on the exact front, reached by a mixture of vertex policies) or --policy-file FILE (a policy saved
+// by plan --write-policies).
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -20,18 +21,19 @@ struct PolicySelectionOptions {
     std::size_t policy = 0;   ///< --policy K, 1-based; 0 when not given
     std::string mixture;      ///< --mixture t1,...,tN: one target value per objective
     bool memoryless = false;  ///< --memoryless: play the mixture as one stochastic memoryless policy
+    std::string policyFile;   ///< --policy-file FILE: a saved policy instead of planning one
 };
 
-/// Adds the plan options and --policy, --mixture, --memoryless to a subcommand.
+/// Adds the plan options and --policy, --mixture, --memoryless, --policy-file to a subcommand.
 void addPolicySelectionOptions(CLI::App& cmd, PolicySelectionOptions& options);
 
 /// The chosen policy with its plan and the planner's prediction for it.
 struct SelectedPolicy {
     planner::Plan plan;
-    std::string source;            ///< "weights", "random", "vertex" or "mixture"
-    std::size_t index = 0;         ///< 1-based within its source (0 for a mixture)
-    std::string name;              ///< e.g. "weights 1", "random 3", "vertex 7", "mixture"
-    std::vector<double> weights;   ///< the weight vector it was solved for (empty for a mixture)
+    std::string source;            ///< "weights", "random", "vertex", "mixture" or "file"
+    std::size_t index = 0;         ///< 1-based within its source (0 for a mixture or a file)
+    std::string name;              ///< e.g. "weights 1", "random 3", "vertex 7", "mixture", "file p.json"
+    std::vector<double> weights;   ///< the weight vector it was solved for (empty for a mixture or a file)
     std::vector<double> outcomes;  ///< predicted probability of each class
     std::vector<double> value;     ///< predicted V_i per objective
     // A mixture: its target, its vertices (0-based into plan.front->vertices) and their weights.
@@ -39,23 +41,30 @@ struct SelectedPolicy {
     std::vector<std::size_t> mixtureVertices;
     std::vector<double> mixtureWeights;
     bool memoryless = false;
+    std::string path;  ///< the policy file, for source "file"
     /// The policies played: one, or the mixture's components (a rollout draws one with componentWeights).
     std::vector<planner::Policy> components;
     std::vector<double> componentWeights;
 
     /// The compiled rollout policy on plan.product.
     sim::RolloutPolicy rolloutPolicy() const;
-    /// JSON description: source, index, name, weights, predicted outcomes and value, and for a mixture its
-    /// target, vertices (1-based, as numbered by plan) and weights.
+    /// JSON description: source, index, name, weights, predicted outcomes and value, for a mixture its target,
+    /// vertices (1-based, as numbered by plan) and weights, and for a file its path.
     nlohmann::json toJson(const planner::Pdfa& pdfa) const;
 };
 
-/// The plan the options ask for (the product, its objectives and every policy of --weights, --random, --front),
-/// with progress reported while the product and the front are built.
-planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress = {});
+/// The plan the options ask for (the product, its objectives and, with `policies`, every policy of --weights,
+/// --random, --front), with progress reported while the product and the front are built.
+planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress = {},
+                      bool policies = true);
 
-/// Plans per the options and picks one policy. Throws InputError when the options name no single policy (e.g.
-/// --front without --policy or --mixture, or K out of range).
+/// Throws InputError when the options contradict each other (e.g. --policy with --mixture, --policy-file with
+/// planning options). Needs no model: call it before the work.
+void checkSelection(const PolicySelectionOptions& options);
+
+/// Plans per the options and picks one policy; with --policy-file, builds only the product and reads the policy
+/// (loadPolicyFile). Expects options that passed checkSelection. Throws InputError when the options name no single
+/// policy (e.g. --front without --policy or --mixture, or K out of range) or the file does not fit the product.
 SelectedPolicy selectPolicy(const LoadedModel& model, const PolicySelectionOptions& options,
                             const planner::ProgressFn& progress = {});
 

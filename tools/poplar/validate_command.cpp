@@ -70,7 +70,7 @@ struct Selection {
 
 void select(Selection& s, const LoadedModel& model, const PolicySelectionOptions& o,
             const planner::ProgressFn& progress) {
-    if (o.policy != 0 || !o.mixture.empty()) {
+    if (o.policy != 0 || !o.mixture.empty() || !o.policyFile.empty()) {
         s.single.emplace(selectPolicy(model, o, progress));
         const SelectedPolicy& p = *s.single;
         Candidate c{{p.name, p.weights, p.outcomes, p.value}, {}, p.componentWeights};
@@ -156,6 +156,7 @@ void run(const ValidateOptions& o, const GlobalOptions& global) {
             if (o.engine == "physics" && !m.scenario)
                 throw base::InputError(
                     "--engine physics needs a garden scenario (PRISM models can only use --engine model)");
+            checkSelection(o.selection);
             if (job.isRoot()) checkOutputDir(outputFolder(m));
         });
     });

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// Memoryless policies on a SparseModel (typically the product) as JSON (written and read back) and as CSV
-/// (written): one entry per state with choices (goal states have none), with the state's readable name and the
+/// Memoryless policies on a SparseModel (typically the product) as JSON and as CSV, written and read back: one
+/// entry per state with choices (goal states have none), with the state's readable name and the
 /// chosen action(s) with their probabilities. The formats are described in docs/interop.md.
 
 #include <filesystem>
@@ -42,5 +42,14 @@ Policy parsePolicyJson(std::string_view text, const SparseModel& model, const st
                        const StateNameFn& name = {});
 /// Reads and parses the file (see parsePolicyJson).
 Policy readPolicyJson(const std::filesystem::path& path, const SparseModel& model, const StateNameFn& name = {});
+
+/// Parses a policy CSV (as written by writePolicyCsv: the header, then one row per state with choices) and
+/// validates it against `model` as parsePolicyJson does, except that the file has no state and row counts; a name
+/// equal to the state's number (what the writer writes without names) is not checked. Throws InputError naming
+/// `source`, the line and the column.
+Policy parsePolicyCsv(std::string_view text, const SparseModel& model, const std::string& source,
+                      const StateNameFn& name = {});
+/// Reads and parses the file (see parsePolicyCsv).
+Policy readPolicyCsv(const std::filesystem::path& path, const SparseModel& model, const StateNameFn& name = {});
 
 }  // namespace poplar::planner
