@@ -104,6 +104,9 @@ bad "give either a scenario or --tra/--lab, not both" plan "$small" --tra "$pris
 bad "no model: give a scenario file, or --tra and --lab with --pdfa" plan --tra "$prism/small.tra" "$out"
 bad "--tra/--lab need --pdfa" plan --tra "$prism/small.tra" --lab "$prism/small.lab" "$out"
 bad "preferences: the scenario names no preference automaton; add the key or give --pdfa" plan "$nopref" "$out"
+# A PDFA proposition the model lacks (a typo: tulp for tulip) would never be true.
+sed 's/tulip/tulp/g' "$pdfa" >"$inputs/typo.pdfa.yaml"
+bad "typo.pdfa.yaml:4: propositions: proposition 'tulp' does not occur in the model, whose propositions are tulip, orchid, daisy" plan "$small" --pdfa "$inputs/typo.pdfa.yaml" "$out"
 # Weights.
 bad "--weights: '1,2' has 2 weights but there are 4 objectives" plan "$small" --weights 1,2 "$out"
 bad "--weights: the weights '0,0,0,0' do not sum to a positive number" plan "$small" --weights 0,0,0,0 "$out"

@@ -759,7 +759,7 @@ LabeledMdp mdpWithActions(const std::vector<std::string>& names) {
         b.addEntry(1, 1.0);
     }
     b.startState();
-    return LabeledMdp(std::move(b).build(0), {"a"}, {0, 0}, 1);
+    return LabeledMdp(std::move(b).build(0), {"a", "b"}, {0, 0}, 1);
 }
 
 /// The action column (the fifth field) of every line of a .tra file that has one.

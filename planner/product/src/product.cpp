@@ -1,5 +1,6 @@
 #include "poplar/product/product.h"
 
+#include <algorithm>
 #include <string>
 
 #include "poplar/base/errors.h"
@@ -8,8 +9,27 @@ namespace poplar::planner {
 
 namespace {
 
-/// Maps each MDP label onto the PDFA's propositions (by name); MDP propositions unknown to the PDFA vanish.
+/// A PDFA proposition the model lacks would never be true, silently changing the answer: an InputError naming
+/// it, its line and the model's propositions.
+void checkPropositionsInModel(const LabeledMdp& mdp, const Pdfa& pdfa) {
+    const std::vector<std::string>& ours = mdp.propositions();
+    for (std::size_t j = 0; j < pdfa.propositions().size(); ++j) {
+        const std::string& name = pdfa.propositions()[j];
+        if (std::find(ours.begin(), ours.end(), name) != ours.end()) continue;
+        const std::vector<int>& lines = pdfa.spec().propositionLines;
+        std::string known;
+        for (const std::string& p : ours) known += (known.empty() ? "" : ", ") + p;
+        throw base::InputError(
+            base::SourceLocation{pdfa.spec().source, j < lines.size() ? lines[j] : 0, "propositions"},
+            "proposition '" + name + "' does not occur in the model, whose propositions are " +
+                (known.empty() ? "none" : known) + "; it would never be true");
+    }
+}
+
+/// Maps each MDP label onto the PDFA's propositions (by name); MDP propositions unknown to the PDFA vanish (the
+/// PDFA's transitions do not read them, so they cannot change the product).
 std::vector<std::uint32_t> pdfaSymbols(const LabeledMdp& mdp, const Pdfa& pdfa) {
+    checkPropositionsInModel(mdp, pdfa);
     std::vector<int> bitOf(mdp.propositions().size(), -1);
     for (std::size_t i = 0; i < mdp.propositions().size(); ++i)
         for (std::size_t j = 0; j < pdfa.propositions().size(); ++j)

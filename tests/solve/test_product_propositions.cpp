@@ -1,0 +1,60 @@
+// The product refuses a PDFA proposition that the model lacks (it would never be true); model propositions the
+// PDFA does not mention are ignored, and cannot change the product.
+#include <catch2/catch.hpp>
+
+#include "poplar/base/errors.h"
+#include "poplar/product/product.h"
+
+using namespace poplar;
+using namespace poplar::planner;
+
+namespace {
+
+// s0 --go--> s1 (labelled with the first proposition) --stop--> s_bot (state 2).
+LabeledMdp mdpWith(std::vector<std::string> propositions) {
+    SparseModelBuilder b;
+    b.startState();
+    b.startRow(b.actionId("go"));
+    b.addEntry(1, 1.0);
+    b.startState();
+    b.startRow(b.actionId("stop"));
+    b.addEntry(2, 1.0);
+    b.startState();
+    return LabeledMdp(std::move(b).build(0), std::move(propositions), {0, 1, 0}, 2, {"start", "flower", "end"});
+}
+
+// Two states: n until `prop` holds, then seen.
+Pdfa seenPdfa(const std::string& prop) {
+    PdfaSpec s;
+    s.source = "seen.pdfa.yaml";
+    s.propositions = {prop};
+    s.propositionLines = {3};
+    s.states = {"n", "seen"};
+    const std::vector<std::string> props = s.propositions;
+    s.transitions = {{0, Guard::parse(prop, props), 1, 0},
+                     {0, Guard::parse("!" + prop, props), 0, 0},
+                     {1, Guard::parse("true", props), 1, 0}};
+    s.classNames = {"seen", "none"};
+    s.classStates = {{1}, {0}};
+    s.better = {{0, 1}};
+    return Pdfa(std::move(s));
+}
+
+}  // namespace
+
+TEST_CASE("a PDFA proposition the model lacks is an error naming it and the model's propositions", "[product]") {
+    CHECK_THROWS_WITH(buildProduct(mdpWith({"tulip", "daisy"}), seenPdfa("tulp")),
+                      "seen.pdfa.yaml:3: propositions: proposition 'tulp' does not occur in the model, whose "
+                      "propositions are tulip, daisy; it would never be true");
+    CHECK_THROWS_AS(buildProduct(mdpWith({"daisy"}), seenPdfa("tulip")), base::InputError);
+}
+
+TEST_CASE("model propositions the PDFA does not mention leave the product unchanged", "[product]") {
+    // With or without the extra proposition, s1 (label tulip) moves the PDFA to seen: (s0,n) (s1,seen) (bot,seen).
+    const Product alone = buildProduct(mdpWith({"tulip"}), seenPdfa("tulip"));
+    const Product extra = buildProduct(mdpWith({"tulip", "daisy", "orchid"}), seenPdfa("tulip"));
+    REQUIRE(alone.model.numStates() == 3);
+    CHECK(extra.model.numStates() == alone.model.numStates());
+    CHECK(extra.pdfaState == alone.pdfaState);
+    CHECK(extra.pdfaState == std::vector<std::uint32_t>{0, 1, 1});
+}
