@@ -1,2 +1,2 @@
-# poplar::product: the product MDP x PDFA and its reachability objectives.
-poplar_module(product PUBLIC_DEPS poplar::model poplar::automata PRIVATE_DEPS poplar::base)
+# poplar::product: the product MDP x PDFA, its reachability objectives and the stochastic orders behind them.
+poplar_module(product PUBLIC_DEPS poplar::model poplar::automata poplar::base)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "class_orders.h"
 #include "poplar/automata/pdfa.h"
 #include "poplar/base/errors.h"
 #include "poplar/base/random.h"
@@ -27,6 +28,8 @@ using poplar::planner::Guard;
 using poplar::planner::loadPdfa;
 using poplar::planner::Pdfa;
 using poplar::planner::PdfaSpec;
+using poplar::test::classGraphSpec;
+using poplar::test::classSet;
 
 namespace {
 
@@ -39,13 +42,6 @@ std::uint32_t indexOf(const std::vector<std::string>& names, const std::string& 
     return 0;
 }
 
-std::set<std::string> classSet(const Pdfa& pdfa, ClassMask mask) {
-    std::set<std::string> out;
-    for (std::uint32_t c = 0; c < pdfa.numClasses(); ++c)
-        if ((mask >> c) & 1u) out.insert(pdfa.classNames()[c]);
-    return out;
-}
-
 // a weak-stochastic dominates b on the given vectors: >= everywhere and > somewhere.
 bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
     bool strict = false;
@@ -54,19 +50,6 @@ bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
         strict = strict || a[i] > b[i];
     }
     return strict;
-}
-
-// One state and one class per class index, each state looping on "true"; pairs are (preferred, less preferred).
-PdfaSpec classGraphSpec(std::uint32_t classes, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
-    PdfaSpec spec;
-    for (std::uint32_t c = 0; c < classes; ++c) {
-        spec.states.push_back("s" + std::to_string(c));
-        spec.classNames.push_back("k" + std::to_string(c));
-        spec.classStates.push_back({c});
-        spec.transitions.push_back({c, Guard::parse("true", {}), c, 0});
-    }
-    spec.better = pairs;
-    return spec;
 }
 
 std::string errorOf(const std::function<void()>& f) {

@@ -10,6 +10,7 @@
 #include "poplar/garden/garden_mdp.h"
 #include "poplar/garden/scenario.h"
 #include "poplar/io/pdfa_yaml.h"
+#include "poplar/product/orders.h"
 #include "poplar/product/product.h"
 #include "poplar/solve/solver.h"
 

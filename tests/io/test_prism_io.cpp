@@ -22,6 +22,7 @@
 #include "poplar/io/pdfa_yaml.h"
 #include "poplar/io/prism_io.h"
 #include "poplar/io/prism_names.h"
+#include "poplar/product/orders.h"
 #include "poplar/product/product.h"
 
 namespace fs = std::filesystem;

@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "../automata/class_orders.h"
 #include "poplar/base/random.h"
 #include "poplar/product/product.h"
 
@@ -52,19 +53,6 @@ inline Objectives makeObjectives(const std::vector<ClassMask>& better) {
         o.classes.push_back((ClassMask{1} << c) | better[c]);
     }
     return o;
-}
-
-/// A random strict partial order on k classes, transitively closed: better[c] = classes preferred to c.
-inline std::vector<ClassMask> randomOrder(std::size_t k, base::CounterRng& rng) {
-    std::vector<ClassMask> better(k, 0);
-    // Class a can be better than b only if a < b: acyclic by construction.
-    for (std::size_t b = 0; b < k; ++b)
-        for (std::size_t a = 0; a < b; ++a)
-            if (rng.uniform() < 0.4) better[b] |= ClassMask{1} << a;
-    for (std::size_t b = 0; b < k; ++b)  // closure in topological (index) order
-        for (std::size_t a = 0; a < b; ++a)
-            if ((better[b] >> a) & 1u) better[b] |= better[a];
-    return better;
 }
 
 /// A random product: `n` decision states, then one goal state per class. Acyclic: rows go to higher states.

@@ -1,65 +1,13 @@
 // The exact front, random weights and mixtures against brute-force enumeration of deterministic policies.
-#include <glpk.h>
-
 #include <catch2/catch.hpp>
 
+#include "front_reference.h"
 #include "poplar/base/errors.h"
 #include "poplar/solve/pareto.h"
 #include "small_models.h"
 
 using namespace poplar;
 using namespace poplar::planner;
-
-namespace {
-
-/// True when p is weakly dominated by a convex combination of the other points (over the given axes): then p is
-/// not a vertex of the convex Pareto front. Feasibility LP written here, independent of the planner's LPs.
-bool coveredByOthers(const std::vector<std::vector<double>>& pts, std::size_t p, const std::vector<std::size_t>& axes) {
-    glp_prob* lp = glp_create_prob();
-    const int m = int(pts.size());
-    glp_add_cols(lp, m);
-    for (int j = 1; j <= m; ++j) glp_set_col_bnds(lp, j, j - 1 == int(p) ? GLP_FX : GLP_LO, 0.0, 0.0);
-    glp_add_rows(lp, int(axes.size()) + 1);
-    std::vector<int> idx(m + 1);
-    std::vector<double> val(m + 1);
-    for (int j = 1; j <= m; ++j) idx[j] = j, val[j] = 1.0;
-    glp_set_mat_row(lp, 1, m, idx.data(), val.data());
-    glp_set_row_bnds(lp, 1, GLP_FX, 1.0, 1.0);
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-        for (int j = 1; j <= m; ++j) val[j] = pts[j - 1][axes[a]];
-        glp_set_mat_row(lp, int(a) + 2, m, idx.data(), val.data());
-        glp_set_row_bnds(lp, int(a) + 2, GLP_LO, pts[p][axes[a]] - 1e-10, 0.0);
-    }
-    glp_smcp parm;
-    glp_init_smcp(&parm);
-    parm.msg_lev = GLP_MSG_OFF;
-    parm.presolve = GLP_OFF;  // GLPK 5.0's presolver misreports some infeasible LPs as optimal
-    const bool feasible = glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT;
-    glp_delete_prob(lp);
-    return feasible;
-}
-
-std::vector<std::vector<double>> distinct(const std::vector<std::vector<double>>& pts) {
-    std::vector<std::vector<double>> out;
-    for (const auto& p : pts) {
-        bool seen = false;
-        for (const auto& q : out) {
-            double d = 0;
-            for (std::size_t i = 0; i < p.size(); ++i) d = std::max(d, std::abs(p[i] - q[i]));
-            seen |= d < 1e-9;
-        }
-        if (!seen) out.push_back(p);
-    }
-    return out;
-}
-
-bool near(const std::vector<double>& a, const std::vector<double>& b, double tol) {
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (std::abs(a[i] - b[i]) > tol) return false;
-    return true;
-}
-
-}  // namespace
 
 TEST_CASE("exact front equals the brute-force Pareto vertices on random models", "[front]") {
     const bool cyclic = GENERATE(false, true);
@@ -73,7 +21,7 @@ TEST_CASE("exact front equals the brute-force Pareto vertices on random models",
 
         std::vector<std::vector<double>> brute;
         for (const auto& d : test::bruteForceOutcomes(p)) brute.push_back(o.valueOf(d));
-        brute = distinct(brute);
+        brute = test::distinct(brute);
 
         WeightedSolver solver(p, o);
         FrontOptions opt;
@@ -81,21 +29,11 @@ TEST_CASE("exact front equals the brute-force Pareto vertices on random models",
         Front front = computeFront(solver, opt);
         CHECK(front.gap <= 1e-9);
 
-        // Reference vertices: distinct points not covered by a convex combination of the others.
-        std::vector<std::vector<double>> reference;
-        for (std::size_t i = 0; i < brute.size(); ++i)
-            if (!coveredByOthers(brute, i, front.freeObjectives)) reference.push_back(brute[i]);
-        if (front.freeObjectives.empty()) reference = {front.vertices[0].value};
-        nontrivial += reference.size() > 2;
-
-        REQUIRE(front.vertices.size() == reference.size());
+        nontrivial += test::checkFrontVertices(front, brute) > 2;
         for (const auto& v : front.vertices) {
-            bool match = false;
-            for (const auto& r : reference) match |= near(v.value, r, 1e-9);
-            CHECK(match);
             // The vertex's weight finds it again, and its policy evaluates to it.
-            CHECK(near(solver.solve(v.weights).value, v.value, 1e-9));
-            CHECK(near(evaluatePolicy(p, o, v.policy).value, v.value, 1e-9));
+            CHECK(test::near(solver.solve(v.weights).value, v.value, 1e-9));
+            CHECK(test::near(evaluatePolicy(p, o, v.policy).value, v.value, 1e-9));
         }
         // Constant objectives really are constant over all deterministic policies.
         for (std::size_t k = 0; k < front.constantObjectives.size(); ++k)
@@ -116,9 +54,9 @@ TEST_CASE("exact front equals the brute-force Pareto vertices on random models",
                 CHECK(mix.vertex.size() <= front.freeObjectives.size() + 1);
                 for (std::size_t i = 0; i < t.size(); ++i) CHECK(mix.value[i] >= t[i] - 1e-9);
                 Policy sp = stochasticPolicyFor(p, front, mix);
-                CHECK(near(evaluatePolicy(p, o, sp).value, mix.value, 1e-9));
+                CHECK(test::near(evaluatePolicy(p, o, sp).value, mix.value, 1e-9));
             }
-            CHECK(near(mixtureFor(front, va).value, va, 1e-9));
+            CHECK(test::near(mixtureFor(front, va).value, va, 1e-9));
         }
     }
     CHECK(nontrivial >= 10);  // the instances exercise real fronts

@@ -8,6 +8,7 @@
 #include "poplar/base/errors.h"
 #include "poplar/base/random.h"
 #include "poplar/io/pdfa_yaml.h"
+#include "poplar/product/orders.h"
 #include "poplar/stats/acceptance_band.h"
 #include "poplar/stats/sampling.h"
 #include "poplar/validation/validation.h"

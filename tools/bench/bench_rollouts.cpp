@@ -11,6 +11,7 @@
 #include "poplar/garden/physics_executor.h"
 #include "poplar/garden/scenario.h"
 #include "poplar/io/pdfa_yaml.h"
+#include "poplar/product/orders.h"
 #include "poplar/product/product.h"
 #include "poplar/rollout/model_sampler.h"
 #include "poplar/rollout/rollout.h"

@@ -12,6 +12,7 @@
 #include "poplar/io/dot.h"
 #include "poplar/io/drn_io.h"
 #include "poplar/io/prism_io.h"
+#include "poplar/product/orders.h"
 #include "product_estimate.h"
 #include "progress_bar.h"
 

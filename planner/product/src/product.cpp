@@ -125,13 +125,4 @@ std::vector<double> Objectives::valueOf(const std::vector<double>& outcomes) con
     return v;
 }
 
-Objectives makeObjectives(const Pdfa& pdfa) {
-    Objectives o;
-    for (std::uint32_t c = 0; c < pdfa.numClasses(); ++c) {
-        o.names.push_back(pdfa.classNames()[c]);
-        o.classes.push_back(pdfa.upClosure(c));
-    }
-    return o;
-}
-
 }  // namespace poplar::planner

@@ -8,18 +8,13 @@
 
 #include "poplar/base/errors.h"
 #include "poplar/base/random.h"
+#include "poplar/product/orders.h"
 #include "poplar/solve/linear_program.h"
 
 namespace poplar::planner {
 
 bool dominates(const std::vector<double>& a, const std::vector<double>& b, double tol) {
-    POPLAR_ASSERT(a.size() == b.size(), "value vectors of different length");
-    bool strict = false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        if (a[i] < b[i] - tol) return false;
-        if (a[i] > b[i] + tol) strict = true;
-    }
-    return strict;
+    return compareValues(a, b, tol).strictly;
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> dominatedPairs(const std::vector<std::vector<double>>& values,

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "poplar/product/orders.h"
+
 namespace poplar::planner {
 
 namespace {

@@ -51,17 +51,15 @@ Product buildProduct(const LabeledMdp& mdp, const Pdfa& pdfa, const ProductOptio
 /// Readable "(s, q)" name of product state x.
 std::string productStateName(const Product& product, const LabeledMdp& mdp, const Pdfa& pdfa, StateId x);
 
-/// The reachability objectives: objective i is "reach Z_i", Z_i the goal states whose class lies in the
-/// up-closure of class i; objectives are in class (file) order and named after their class.
+/// Reachability objectives: objective i is "reach Z_i", Z_i the goal states whose class is in classes[i]. The
+/// stochastic orders' objectives are made in orders.h.
 struct Objectives {
-    std::vector<std::string> names;  ///< class names
-    std::vector<ClassMask> classes;  ///< Z_i as a class mask (the up-closure of class i)
+    std::vector<std::string> names;
+    std::vector<ClassMask> classes;  ///< Z_i as a class mask
 
     std::size_t size() const { return names.size(); }
     /// The value vector V_i = sum over classes c in Z_i of outcome[c].
     std::vector<double> valueOf(const std::vector<double>& outcomes) const;
 };
-
-Objectives makeObjectives(const Pdfa& pdfa);
 
 }  // namespace poplar::planner

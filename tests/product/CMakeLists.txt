@@ -1,0 +1,1 @@
+poplar_test(product DEPS poplar::product poplar::io)
