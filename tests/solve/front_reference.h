@@ -7,20 +7,28 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "poplar/solve/pareto.h"
 
 namespace poplar::test {
 
-/// True when p is weakly dominated by a convex combination of the other points (over the given axes): then p is
-/// not a vertex of the convex Pareto front. Feasibility LP written here, independent of the planner's LPs.
-inline bool coveredByOthers(const std::vector<std::vector<double>>& pts, std::size_t p,
-                            const std::vector<std::size_t>& axes) {
+/// The largest total gain sum over the axes of (q - pts[p]) over the points q >= pts[p] (on every axis, within
+/// 1e-10) that are convex combinations of `pts` (without pts[p] itself when `others`); nothing when there is no
+/// such point. A feasibility LP written here, independent of the planner's LPs.
+inline std::optional<double> coverGain(const std::vector<std::vector<double>>& pts, std::size_t p,
+                                       const std::vector<std::size_t>& axes, bool others) {
     glp_prob* lp = glp_create_prob();
+    glp_set_obj_dir(lp, GLP_MAX);
     const int m = int(pts.size());
     glp_add_cols(lp, m);
-    for (int j = 1; j <= m; ++j) glp_set_col_bnds(lp, j, j - 1 == int(p) ? GLP_FX : GLP_LO, 0.0, 0.0);
+    for (int j = 1; j <= m; ++j) {
+        glp_set_col_bnds(lp, j, others && j - 1 == int(p) ? GLP_FX : GLP_LO, 0.0, 0.0);
+        double sum = 0;
+        for (std::size_t a : axes) sum += pts[j - 1][a];
+        glp_set_obj_coef(lp, j, sum);
+    }
     glp_add_rows(lp, int(axes.size()) + 1);
     std::vector<int> idx(m + 1);
     std::vector<double> val(m + 1);
@@ -36,9 +44,21 @@ inline bool coveredByOthers(const std::vector<std::vector<double>>& pts, std::si
     glp_init_smcp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
     parm.presolve = GLP_OFF;  // GLPK 5.0's presolver misreports some infeasible LPs as optimal
-    const bool feasible = glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT;
+    std::optional<double> gain;
+    if (glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT) {
+        double own = 0;
+        for (std::size_t a : axes) own += pts[p][a];
+        gain = glp_get_obj_val(lp) - own;
+    }
     glp_delete_prob(lp);
-    return feasible;
+    return gain;
+}
+
+/// True when p is weakly dominated by a convex combination of the other points (over the given axes): then p is
+/// not a vertex of the convex Pareto front.
+inline bool coveredByOthers(const std::vector<std::vector<double>>& pts, std::size_t p,
+                            const std::vector<std::size_t>& axes) {
+    return coverGain(pts, p, axes, true).has_value();
 }
 
 inline std::vector<std::vector<double>> distinct(const std::vector<std::vector<double>>& pts) {

@@ -16,7 +16,7 @@ using namespace poplar::planner;
 TEST_CASE("under every order the front's vertices are nondominated and span the brute-force hull", "[orders]") {
     const StochasticOrder order = GENERATE(StochasticOrder::weak, StochasticOrder::weakStar, StochasticOrder::strong);
     const bool cyclic = GENERATE(false, true);
-    int nontrivial = 0;
+    int nontrivial = 0, dominated = 0;
     for (std::uint64_t seed = 0; seed < 40; ++seed) {
         base::CounterRng rng(seed, cyclic ? 11 : 10);
         const std::size_t classes = 3 + rng.below(2);
@@ -40,6 +40,15 @@ TEST_CASE("under every order the front's vertices are nondominated and span the 
         // No deterministic policy beats a vertex under the order's definition.
         for (const auto& v : front.vertices)
             for (const auto& d : outcomes) CHECK_FALSE(test::definedDominance(order, better, d, v.outcomes).strictly);
+        // A mixture of vertices dominates a deterministic policy exactly when a convex combination of the
+        // brute-force points beats it (clear cases: gain above 1e-6 or below 1e-8).
+        for (std::size_t k = 0; k < values.size(); ++k) {
+            const double gain = test::coverGain(values, k, front.freeObjectives, false).value();
+            if (gain > 1e-6) CHECK(dominatingMixture(front, values[k], 1e-7).has_value());
+            if (gain < 1e-8) CHECK_FALSE(dominatingMixture(front, values[k], 1e-7).has_value());
+            dominated += gain > 1e-6;
+        }
     }
     CHECK(nontrivial >= 10);
+    CHECK(dominated >= 20);
 }

@@ -359,18 +359,12 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
     return front;
 }
 
-Mixture mixtureFor(const Front& front, const std::vector<double>& target) {
-    POPLAR_ASSERT(!front.vertices.empty(), "a front has at least one vertex");
-    const std::size_t n = front.vertices[0].value.size();
-    if (target.size() != n)
-        throw base::InputError("the target has " + std::to_string(target.size()) + " values but there are " +
-                               std::to_string(n) + " objectives");
-    for (std::size_t k = 0; k < front.constantObjectives.size(); ++k)
-        if (target[front.constantObjectives[k]] > front.constantValues[k] + 1e-9)
-            throw base::InputError("the target asks " + std::to_string(target[front.constantObjectives[k]]) +
-                                   " of objective " + std::to_string(front.constantObjectives[k] + 1) +
-                                   ", which is always " + std::to_string(front.constantValues[k]));
-    const std::size_t m = front.vertices.size();
+namespace {
+
+/// The mixture of vertices with the largest sum of the free objectives among those >= target in every free
+/// objective; nothing when there is none (the target lies above the front).
+std::optional<Mixture> bestMixtureAbove(const Front& front, const std::vector<double>& target) {
+    const std::size_t n = front.vertices[0].value.size(), m = front.vertices.size();
     LinearProgram lp(m);
     for (std::size_t j = 0; j < m; ++j) {
         double sum = 0.0;
@@ -383,7 +377,7 @@ Mixture mixtureFor(const Front& front, const std::vector<double>& target) {
         for (std::size_t j = 0; j < m; ++j) row[j] = front.vertices[j].value[i];
         lp.addRow(row, LinearProgram::Bound::kLower, target[i] - 1e-12);
     }
-    if (!lp.solve()) throw base::InputError("the target lies above the Pareto front: no policy achieves it");
+    if (!lp.solve()) return std::nullopt;
     Mixture mix;
     mix.value.assign(n, 0.0);
     double total = 0.0;
@@ -399,6 +393,38 @@ Mixture mixtureFor(const Front& front, const std::vector<double>& target) {
         for (std::size_t i = 0; i < n; ++i) mix.value[i] += mix.weight[k] * front.vertices[mix.vertex[k]].value[i];
     }
     return mix;
+}
+
+}  // namespace
+
+Mixture mixtureFor(const Front& front, const std::vector<double>& target) {
+    POPLAR_ASSERT(!front.vertices.empty(), "a front has at least one vertex");
+    const std::size_t n = front.vertices[0].value.size();
+    if (target.size() != n)
+        throw base::InputError("the target has " + std::to_string(target.size()) + " values but there are " +
+                               std::to_string(n) + " objectives");
+    for (std::size_t k = 0; k < front.constantObjectives.size(); ++k)
+        if (target[front.constantObjectives[k]] > front.constantValues[k] + 1e-9)
+            throw base::InputError("the target asks " + std::to_string(target[front.constantObjectives[k]]) +
+                                   " of objective " + std::to_string(front.constantObjectives[k] + 1) +
+                                   ", which is always " + std::to_string(front.constantValues[k]));
+    std::optional<Mixture> mix = bestMixtureAbove(front, target);
+    if (!mix) throw base::InputError("the target lies above the Pareto front: no policy achieves it");
+    return std::move(*mix);
+}
+
+std::optional<Mixture> dominatingMixture(const Front& front, const std::vector<double>& value, double tol) {
+    POPLAR_ASSERT(!front.vertices.empty() && value.size() == front.vertices[0].value.size(),
+                  "one value per objective of the front");
+    std::optional<Mixture> mix = bestMixtureAbove(front, value);
+    if (!mix) return std::nullopt;  // above the computed front (within its gap): nothing beats it
+    // The LP solver meets its rows within its own feasibility tolerance: check the mixture again.
+    bool better = false;
+    for (std::size_t i : front.freeObjectives) {
+        if (mix->value[i] < value[i] - tol) return std::nullopt;
+        better = better || mix->value[i] > value[i] + tol;
+    }
+    return better ? mix : std::nullopt;
 }
 
 Policy stochasticPolicyFor(const Product& product, const Front& front, const Mixture& mixture) {

@@ -4,6 +4,7 @@
 /// (optimistic linear support), dominance queries, and a policy for any point on or below the front.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,11 @@ struct Mixture {
 /// A mixture whose value is >= target in every objective and lies on the front (equal to the target when the
 /// target is on the front). Throws InputError when the target is above the front (not achievable).
 Mixture mixtureFor(const Front& front, const std::vector<double>& target);
+
+/// A mixture of vertex policies that Pareto-dominates `value` (>= within `tol` in every objective, > by more than
+/// `tol` in one), or nothing when none does: then `value` lies on the front's upper surface (within `tol`). Use a
+/// `tol` of at least the front's epsilon, below which the front itself is not exact.
+std::optional<Mixture> dominatingMixture(const Front& front, const std::vector<double>& value, double tol = 1e-9);
 
 /// The stochastic memoryless policy with the mixture's state-action frequencies (hence its value).
 Policy stochasticPolicyFor(const Product& product, const Front& front, const Mixture& mixture);
