@@ -123,6 +123,7 @@ TEST_CASE("every key of the format is read, sim and expect included", "[scenario
     CHECK(s.sim.wind.gustProbability == 0.1);
     CHECK(s.sim.wind.gustStrength == 1.0);
     CHECK(s.preferences == kSource + "/tests/data/prefs/some.pdfa.yaml");
+    CHECK(s.order == poplar::planner::StochasticOrder::strong);
 }
 
 TEST_CASE("optional keys take their defaults", "[scenario]") {
@@ -135,6 +136,8 @@ TEST_CASE("optional keys take their defaults", "[scenario]") {
     CHECK_FALSE(s.sim.intended.has_value());
     CHECK(s.sim.wind.enabled);  // present, even if empty
     CHECK(s.sim.wind.strength == 0);
+    CHECK_FALSE(s.order.has_value());  // the tools plan for the weak order
+    CHECK(parseScenario(withLine(0, "order: weak-star"), "x.yaml").order == poplar::planner::StochasticOrder::weakStar);
 
     // Longer rain arrays, many flower kinds and cells, an absolute preferences path, and no flowers at all.
     const Scenario t = parseScenario(
@@ -201,6 +204,8 @@ TEST_CASE("scenario values are range-checked", "[scenario]") {
     CHECK(errorOf(withLine(0, "sim: {intended: 2}")) ==
           "dir/bad.yaml:11: sim.intended: must be a probability in [0, 1], got 2");
     CHECK(errorOf(withLine(0, "name: again")) == "dir/bad.yaml:11: name: duplicate key (first on line 1)");
+    CHECK(errorOf(withLine(0, "order: strongest")) ==
+          "dir/bad.yaml:11: order: 'strongest' is not a stochastic order (weak, weak-star or strong)");
     CHECK(errorOf("- a\n- b\n") == "dir/bad.yaml:1: expected a mapping, got a sequence");
 
     // At most 64 flower kinds.

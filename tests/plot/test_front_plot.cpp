@@ -27,11 +27,17 @@ planner::WeightedResult result(std::vector<double> weights, std::vector<double> 
 
 }  // namespace
 
-TEST_CASE("front plots name objectives after their classes' up-closures", "[plot][front]") {
+TEST_CASE("front plots name weak objectives after their classes' up-closures, the others by name", "[plot][front]") {
     const planner::Objectives o = gardenObjectives();
     CHECK(plot::objectiveAxisName(o, 0) == "P(p1)");
     CHECK(plot::objectiveAxisName(o, 1) == "P(p2 or better)");
     CHECK(plot::objectiveAxisName(o, 3) == "P(p4 or better)");
+    planner::Objectives strong;
+    strong.order = planner::StochasticOrder::strong;
+    strong.names = {"up(p2)", "up{p2,p3}"};
+    strong.classes = {0b0011, 0b0111};
+    CHECK(plot::objectiveAxisName(strong, 0) == "P(up(p2))");
+    CHECK(plot::objectiveAxisName(strong, 1) == "P(up{p2,p3})");
 }
 
 TEST_CASE("front plots show the free objectives with one mark per kind of policy", "[plot][front]") {

@@ -144,6 +144,8 @@ TEST_CASE("on random posets the objective sets are the definitions' and strong h
         const Objectives weak = makeObjectives(pdfa, StochasticOrder::weak);
         const Objectives star = makeObjectives(pdfa, StochasticOrder::weakStar);
         const Objectives strong = makeObjectives(pdfa, StochasticOrder::strong);
+        CHECK((weak.order == StochasticOrder::weak && star.order == StochasticOrder::weakStar &&
+               strong.order == StochasticOrder::strong));
         REQUIRE(weak.size() == k);
         REQUIRE(star.size() == k);
         for (std::uint32_t c = 0; c < k; ++c) {
@@ -196,6 +198,11 @@ TEST_CASE("dominance of known pairs on the garden's diamond", "[orders]") {
     check(extremes, middles, StochasticOrder::weak, true, false);
     check(extremes, middles, StochasticOrder::weakStar, false, true);
     check(extremes, middles, StochasticOrder::strong, false, false);
+    CHECK(compareDistributions(pdfa, StochasticOrder::weak, extremes, middles) == Comparison::better);
+    CHECK(compareDistributions(pdfa, StochasticOrder::weakStar, extremes, middles) == Comparison::worse);
+    CHECK(compareDistributions(pdfa, StochasticOrder::strong, extremes, middles) == Comparison::incomparable);
+    CHECK(compareDistributions(pdfa, StochasticOrder::strong, middles, middles) == Comparison::equal);
+    CHECK(compareDistributions(pdfa, StochasticOrder::strong, {0, 1, 0, 0}, {0, 0, 1, 0}) == Comparison::incomparable);
     for (StochasticOrder order : kStochasticOrders) {
         check({1, 0, 0, 0}, {0, 0.5, 0.5, 0}, order, true, false);          // all on the best class
         check({0, 1, 0, 0}, {0, 0, 1, 0}, order, false, false);             // p2 against p3

@@ -107,10 +107,20 @@ int classOfQ(int q) {
     static constexpr int kClass[6] = {3, 2, 0, 3, 1, 3};
     return kClass[q];
 }
-// Z1 = {p1}, Z2 = {p1, p2}, Z3 = {p1, p3}, Z4 = all: is class c in Z_i?
-bool inObjective(int i, int c) {
-    static constexpr bool kIn[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 0, 1, 0}, {1, 1, 1, 1}};
-    return kIn[i][c];
+// The objectives of each stochastic order for the garden's classes (p1 > p2, p3 > p4), written out: entry [i][c]
+// says whether class c is in objective i. Weak: {p1}, {p1, p2}, {p1, p3}, all. Weak-star (not c or worse): {},
+// {p1, p3}, {p1, p2}, {p1, p2, p3}. Strong (every up-set): {p1}, {p1, p2}, {p1, p3}, all, {p1, p2, p3}, {}.
+using ObjectiveSets = std::vector<std::array<bool, 4>>;
+ObjectiveSets objectiveSets(planner::StochasticOrder order) {
+    switch (order) {
+        case planner::StochasticOrder::weak:
+            return {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 0, 1, 0}, {1, 1, 1, 1}};
+        case planner::StochasticOrder::weakStar:
+            return {{0, 0, 0, 0}, {1, 0, 1, 0}, {1, 1, 0, 0}, {1, 1, 1, 0}};
+        case planner::StochasticOrder::strong:
+            return {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 0, 1, 0}, {1, 1, 1, 1}, {1, 1, 1, 0}, {0, 0, 0, 0}};
+    }
+    return {};
 }
 
 /// The optimal weighted value of a garden and the class distribution of the policy that picks, in every state, the
@@ -122,7 +132,8 @@ class GardenExpectimax {
         std::array<double, 4> classes{};
     };
 
-    GardenExpectimax(const sim::Scenario& s, std::vector<double> weights) : s_(s), w_(std::move(weights)) {}
+    GardenExpectimax(const sim::Scenario& s, std::vector<double> weights, ObjectiveSets sets)
+        : s_(s), w_(std::move(weights)), sets_(std::move(sets)) {}
 
     Result solveFromStart() {
         const int q = nextQ(0, label(s_.beeStart, s_.birdStart, false));
@@ -153,7 +164,7 @@ class GardenExpectimax {
 
     double reward(int cls) const {
         double r = 0;
-        for (int i = 0; i < 4; ++i) r += inObjective(i, cls) ? w_[i] : 0.0;
+        for (std::size_t i = 0; i < sets_.size(); ++i) r += sets_[i][cls] ? w_[i] : 0.0;
         return r;
     }
 
@@ -221,6 +232,7 @@ class GardenExpectimax {
 
     const sim::Scenario& s_;
     std::vector<double> w_;
+    ObjectiveSets sets_;
     std::unordered_map<std::uint64_t, Result> memo_;
 };
 
@@ -228,7 +240,8 @@ class GardenExpectimax {
 
 TEST_CASE("Regression: the shipped expectations agree with an independent expectimax", "[regression]") {
     // Every scenario file of scenarios/, every listed policy with positive weights: the optimal weighted value
-    // (sum_i w_i V_i from the file), the class distribution, and V as the up-closure sums of that distribution.
+    // (sum_i w_i V_i from the file), the class distribution, and V as the sums of that distribution over the
+    // objectives of the entry's order.
     const std::vector<std::string> files = regressionFiles({repositoryPath("scenarios")});
     std::size_t checked = 0;
     for (const std::string& file : files) {
@@ -239,23 +252,26 @@ TEST_CASE("Regression: the shipped expectations agree with an independent expect
             const std::vector<double> w = p.normalisedWeights();
             if (std::any_of(w.begin(), w.end(), [](double x) { return x == 0; })) continue;  // tie pass: not here
             INFO(file << ", weights line " << p.line);
-            const GardenExpectimax::Result r = GardenExpectimax(c.scenario, w).solveFromStart();
+            const ObjectiveSets sets = objectiveSets(p.order.order);
+            const GardenExpectimax::Result r = GardenExpectimax(c.scenario, w, sets).solveFromStart();
             REQUIRE(p.outcomes);
             REQUIRE(p.value);
+            REQUIRE(p.value->entries.size() == sets.size());
+            for (int k = 0; k < 4; ++k) CHECK(p.outcomes->entries[k].value == Approx(r.classes[k]).margin(1e-9));
             double weighted = 0;
-            for (int i = 0; i < 4; ++i) {
+            for (std::size_t i = 0; i < sets.size(); ++i) {
                 double v = 0;
-                for (int k = 0; k < 4; ++k) v += inObjective(i, k) ? r.classes[k] : 0.0;
+                for (int k = 0; k < 4; ++k) v += sets[i][k] ? r.classes[k] : 0.0;
                 CHECK(p.value->entries[i].value == Approx(v).margin(1e-9));
-                CHECK(p.outcomes->entries[i].value == Approx(r.classes[i]).margin(1e-9));
                 weighted += w[i] * p.value->entries[i].value;
             }
             CHECK(weighted == Approx(r.value).margin(1e-9));
             ++checked;
         }
     }
-    // garden 2, garden-stochastic, -windy, -mismatch 1 each, garden-tiny 1, garden-large 3, garden-bird-flower 2.
-    CHECK(checked == 11);
+    // garden 4 (one strong, one weak-star), garden-stochastic, -windy, -mismatch 1 each, garden-tiny 1,
+    // garden-large 3, garden-bird-flower 2.
+    CHECK(checked == 13);
 }
 
 TEST_CASE("Regression: the folder scenarios/ holds the required scenarios and skips the PDFA", "[regression]") {
@@ -373,8 +389,7 @@ TEST_CASE("Regression: --update rewrites only the expect section, and the rewrit
               "expect.policies[0].outcomes.p1: 0.25 -> 0.0625", "expect.policies[0].outcomes.p3: 0.75 -> 0.9375",
               "expect.policies[1].value.p1: 0.25 -> 0.0625", "expect.policies[1].value.p2: 0.25 -> 0.0625",
               "expect.policies[1].outcomes.p1: 0.25 -> 0.0625", "expect.policies[1].outcomes.p3: 0.75 -> 0.9375"});
-    const std::string rewritten =
-        withExpectSection(c.text, file, renderExpectSection(u.expectations, c.pdfa.classNames()));
+    const std::string rewritten = withExpectSection(c.text, file, renderExpectSection(u.expectations));
     // Everything above `expect:` (the hand computation in the comments) is kept byte for byte, and the entries that
     // still hold keep their text (e.g. the front's epsilon written as 1e-6).
     CHECK(rewritten.substr(0, expectAt) == moved.substr(0, expectAt));
@@ -395,8 +410,7 @@ TEST_CASE("Regression: --update rewrites only the expect section, and the rewrit
         CHECK(failedChecks(compare(b, ob)) == std::vector<std::string>{"expect"});
         const ExpectationsUpdate ub = updateExpectations(b, ob);
         CHECK(ub.changes.size() == 12);  // four sizes, four values, four outcomes
-        const std::string text =
-            withExpectSection(b.text, bare, renderExpectSection(ub.expectations, b.pdfa.classNames()));
+        const std::string text = withExpectSection(b.text, bare, renderExpectSection(ub.expectations));
         CHECK(text.substr(0, expectAt) == moved.substr(0, expectAt));
         CHECK_THAT(text.substr(expectAt), Catch::StartsWith("expect:\n  model:\n    mdp_states: 16\n"));
         scratch.write("bare.yaml", text);
@@ -421,7 +435,8 @@ TEST_CASE("Regression: bad expectations are InputErrors naming file, line and ke
     CHECK(error("expect:\n  model:\n    mdp_states: -1\n") ==
           "my.yaml:4: expect.model.mdp_states: expected a non-negative integer, got '-1'");
     CHECK(error("expect:\n  policies:\n    - weights: [1, 1, 1]\n      value: {p1: 1, p2: 1, p3: 1, p4: 1}\n") ==
-          "my.yaml:4: expect.policies[0].weights: expected a list of 4 weights (one per class), got a sequence of 3");
+          "my.yaml:4: expect.policies[0].weights: expected a list of 4 weights (one per objective of the weak order), "
+          "got a sequence of 3");
     CHECK(error("expect:\n  policies:\n    - weights: [1, 1, 1, 1]\n      outcomes: {p1: 1, p2: 0, p3: 0, p5: 0}\n") ==
           "my.yaml:5: expect.policies[0].outcomes.p5: not a class of the preferences (classes: p1, p2, p3, p4)");
     CHECK(error("expect:\n  policies:\n    - weights: [1, 1, 1, 1]\n      outcomes: {p1: 1, p2: 0, p3: 0}\n") ==
@@ -451,6 +466,25 @@ TEST_CASE("Regression: bad expectations are InputErrors naming file, line and ke
     CHECK(error("expect:\n  mode1: {}\n") ==
           "my.yaml:3: expect.mode1: unknown key (expected one of: model, policies, front, validation)");
     CHECK(error("expect:\n  model: {mdp_states: 3}\n") == "no error");
+    CHECK(error("expect:\n  policies:\n    - weights: [1, 1, 1, 1]\n      order: strongest\n      outcomes: {}\n") ==
+          "my.yaml:5: expect.policies[0].order: expected weak or weak-star or strong, got 'strongest'");
+    CHECK(error("expect:\n  policies:\n    - weights: [1, 1, 1, 1]\n      order: strong\n      outcomes: {}\n") ==
+          "my.yaml:4: expect.policies[0].weights: expected a list of 6 weights (one per objective of the strong "
+          "order), got a sequence of 4");
+    CHECK(error("expect:\n  policies:\n    - weights: [1, 1, 1, 1, 1, 1]\n      order: strong\n      value: {p1: "
+                "1}\n") ==
+          "my.yaml:6: expect.policies[0].value.p1: not an objective of the strong order (objectives: up(p1), up(p2), "
+          "up(p3), up(p4), up{p2,p3}, up{})");
+    CHECK(error("expect:\n  validation:\n    - {engine: model, order: strong, seed: 1, rollouts: 10, weights: [[1, "
+                "1]], verdict: PASS}\n") ==
+          "my.yaml:4: expect.validation[0].weights[0]: expected a list of 6 weights (one per objective of the strong "
+          "order), got a sequence of 2");
+    // Entries without an order take the section's (the scenario's `order:` or `regress --order`).
+    CHECK_THROWS_WITH(parseExpectations(head + "expect:\n  policies:\n    - weights: [1, 1, 1, 1]\n      value: "
+                                               "{p1: 1, p2: 1, p3: 1, p4: 1}\n",
+                                        "my.yaml", pdfa, planner::StochasticOrder::weakStar),
+                      "my.yaml:5: expect.policies[0].value.p1: not an objective of the weak-star order (objectives: "
+                      "not-down(p1), not-down(p2), not-down(p3), not-down(p4))");
 
     // Through the whole loader: a bad expectation in a scenario file names that file.
     const ScratchFolder scratch;
@@ -459,6 +493,63 @@ TEST_CASE("Regression: bad expectations are InputErrors naming file, line and ke
     CHECK_THROWS_WITH(
         loadRegressionCase(file),
         Catch::StartsWith(file + ":") && Catch::Contains(": expect.validation[0].verdict: expected PASS or FAIL"));
+}
+
+TEST_CASE("Regression: entries under the weak-star and strong orders, solved by hand on the tiny garden",
+          "[regression]") {
+    // The tiny garden's equal-weight policy (p1 1/4, p3 3/4) reaches the greatest value of every objective of
+    // every order at once (p1 and p2 at most 1/4 together, p4 avoidable), so every order's front is that point and
+    // every positive weight vector finds it. Its values: strong {p1} 1/4, {p1, p2} 1/4, {p1, p3} 1, all 1,
+    // {p1, p2, p3} 1, {} 0; weak-star {} 0, {p1, p3} 1, {p1, p2} 1/4, {p1, p2, p3} 1.
+    const ScratchFolder scratch;
+    const std::string tiny = readFile(repositoryPath("scenarios/garden-tiny.yaml"));
+    const std::size_t expectAt = tiny.find("\nexpect:\n") + 1;
+    const std::string section =
+        "expect:\n"
+        "  policies:\n"
+        "    - weights: [1, 1, 1, 1, 1, 1]\n"
+        "      order: strong\n"
+        "      value: {up(p1): 0.25, up(p2): 0.25, up(p3): 1, up(p4): 1, \"up{p2,p3}\": 0.5, \"up{}\": 0}\n"
+        "      outcomes: {p1: 0.25, p2: 0, p3: 0.75, p4: 0}\n"
+        "    - weights: [1, 1, 1, 1]\n"
+        "      value: {not-down(p1): 0, not-down(p2): 1, not-down(p3): 0.25, not-down(p4): 1}\n"
+        "  front: {order: strong, epsilon: 1e-6, vertices: 1}\n"
+        "  validation:\n"
+        "    - {engine: model, order: strong, seed: 1, rollouts: 2000, verdict: PASS}\n";
+    // The scenario's own order is weak-star: the second policy inherits it.
+    const std::string file = scratch.write("orders.yaml", tiny.substr(0, expectAt) + "order: weak-star\n" + section);
+    const RegressionCase c = loadRegressionCase(file);
+    REQUIRE(c.expectations.policies.size() == 2);
+    CHECK(c.expectations.policies[1].order.order == planner::StochasticOrder::weakStar);
+    const Observed observed = observe(c, {2});
+    // Only the deliberately wrong {p1, p2, p3} entry (0.5 instead of 1) fails.
+    const ScenarioReport r = compare(c, observed);
+    CHECK(failedChecks(r) == std::vector<std::string>{"expect.policies[0].value"});
+    CHECK_THAT(findCheck(r, "expect.policies[0].value")->message,
+               Catch::Contains("up{p2,p3} expected 0.5, got 1 (|difference| 0.5 > tolerance 1e-09)"));
+
+    // An update fixes it, quoting the names a flow mapping cannot hold plain, and keeps the written orders.
+    const ExpectationsUpdate u = updateExpectations(c, observed);
+    REQUIRE(u.changes.size() == 1);
+    CHECK(u.changes[0].key == "expect.policies[0].value.up{p2,p3}");
+    const std::string rendered = renderExpectSection(u.expectations);
+    CHECK_THAT(rendered,
+               Catch::Contains("    - weights: [1, 1, 1, 1, 1, 1]\n      order: strong\n      value: {up(p1): "
+                               "0.25, up(p2): 0.25, up(p3): 1, up(p4): 1, \"up{p2,p3}\": 1, \"up{}\": 0}") &&
+                   Catch::Contains("  front:\n    order: strong\n    epsilon: 1e-6\n") &&
+                   Catch::Contains("    - engine: model\n      order: strong\n"));
+    scratch.write("orders.yaml", withExpectSection(c.text, file, rendered));
+    CHECK(runFile(file).failures() == 0);
+
+    SECTION("regress --order records the order in a file without expectations") {
+        const std::string bare = scratch.write("bare.yaml", tiny.substr(0, expectAt));
+        const RegressionCase b = loadRegressionCase(bare, planner::StochasticOrder::strong);
+        const ExpectationsUpdate ub = updateExpectations(b, observe(b));
+        const std::string text = withExpectSection(b.text, bare, renderExpectSection(ub.expectations));
+        CHECK_THAT(text, Catch::Contains("    - weights: [1, 1, 1, 1, 1, 1]\n      order: strong\n"));
+        scratch.write("bare.yaml", text);
+        CHECK(runFile(bare).failures() == 0);  // read back without --order
+    }
 }
 
 TEST_CASE("Regression: JUnit XML and JSON outputs", "[regression]") {

@@ -79,3 +79,25 @@ TEST_CASE("makePlan: weights, random weights, front and mixtures", "[plan]") {
     CHECK(j["front"]["vertices"].size() == 2);
     CHECK(j["mixtures"][0]["vertices"].size() == 2);
 }
+
+TEST_CASE("makePlan under the strong order: the up-sets as objectives, in plan.json", "[plan]") {
+    const LabeledMdp mdp = smallMdp();
+    const Pdfa pdfa = parsePdfa(kPdfa, "small.pdfa.yaml");
+    PlanRequest req;
+    req.order = StochasticOrder::strong;
+    req.front = true;
+    const Plan plan = makePlan(mdp, pdfa, req);
+    // Up-sets of A, B > N: {A}, {B}, {A, B, N}, {A, B}, {}; every policy ends in A or B.
+    REQUIRE(plan.front);
+    CHECK(plan.front->vertices.size() == 2);  // action a (0.6, 0.4) and action b (0, 1) over ({A}, {B})
+    CHECK(plan.front->constantObjectives == std::vector<std::size_t>{2, 3, 4});
+    CHECK(plan.front->constantValues == std::vector<double>{1, 1, 0});
+
+    const nlohmann::json j = planToJson(plan, pdfa, req);
+    CHECK(j["order"] == "strong");
+    REQUIRE(j["objectives"].size() == 5);
+    CHECK(j["objectives"][3]["name"] == "up{A,B}");
+    CHECK(j["objectives"][3]["classes"] == nlohmann::json({"A", "B"}));
+    CHECK(j["objectives"][4]["classes"] == nlohmann::json::array());
+    CHECK(j["front"]["constant_objectives"] == nlohmann::json({"up(N)", "up{A,B}", "up{}"}));
+}

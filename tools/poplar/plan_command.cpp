@@ -65,9 +65,10 @@ void writePolicies(const std::filesystem::path& dir, const planner::Plan& plan, 
 // The front vertices, random-weight and given-weight policies over the non-constant objectives; the first
 // --weights policy highlighted.
 void writePlot(const std::filesystem::path& file, const planner::Plan& plan, const std::string& name) {
-    plot::FrontPlotInput input{&plan.objectives, plan.front ? &*plan.front : nullptr,
-                               &plan.weighted,   &plan.random,
-                               std::nullopt,     name + ": Pareto front and planned policies"};
+    plot::FrontPlotInput input{
+        &plan.objectives, plan.front ? &*plan.front : nullptr,
+        &plan.weighted,   &plan.random,
+        std::nullopt,     name + ", " + toString(plan.objectives.order) + " order: Pareto front and planned policies"};
     if (!plan.weighted.empty()) input.highlightWeighted = 0;
     draw::writePng(file, plot::drawScatterMatrix(plot::frontScatterMatrix(input)));
     std::printf("wrote %s\n", file.string().c_str());
@@ -81,7 +82,7 @@ void run(const PlanCommandOptions& o, const GlobalOptions& global) {
     const std::filesystem::path dir = outputDir(o.out, model.name());
     std::printf("MDP: %u states, %zu transitions (built in %.3f s)\n", model.mdp().numStates(),
                 model.mdp().model().numTransitions(), model.mdpSeconds);
-    planner::PlanRequest request = makeRequest(o.plan, *model.pdfa);
+    planner::PlanRequest request = makeRequest(o.plan, model);
     announceProduct(model.mdp(), *model.pdfa, request.productOptions.maxStates, global.verbose);
     ProgressBar bar("product", global.quiet);
     request.productOptions.progress = bar.callback();

@@ -4,11 +4,16 @@
 #include <thread>
 
 #include "number_list.h"
+#include "poplar/product/orders.h"
 
 namespace poplar::cli {
 
 void addPlanOptions(CLI::App& cmd, PlanOptions& o) {
-    cmd.add_option("--weights", o.weights, "Weight vector w1,...,wN (one per class, normalised; repeatable)")
+    cmd.add_option("--order", o.order,
+                   "Stochastic order whose objectives to plan for: weak (one per class, the paper's), weak-star (one "
+                   "per class) or strong (one per up-set); default the scenario's order:, else weak")
+        ->check(CLI::IsMember({"weak", "weak-star", "strong"}));
+    cmd.add_option("--weights", o.weights, "Weight vector w1,...,wN (one per objective, normalised; repeatable)")
         ->take_all();
     cmd.add_option("--random", o.random, "The paper's method: this many weight vectors drawn from the simplex")
         ->check(CLI::Range(std::size_t{0}, std::size_t{100'000}));
@@ -20,11 +25,19 @@ void addPlanOptions(CLI::App& cmd, PlanOptions& o) {
         ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 32));
 }
 
-planner::PlanRequest makeRequest(const PlanOptions& o, const planner::Pdfa& pdfa) {
+planner::StochasticOrder orderFor(const PlanOptions& o, const LoadedModel& model) {
+    if (!o.order.empty()) return planner::parseStochasticOrder(o.order, {"", 0, "--order"});
+    if (model.scenario && model.scenario->order) return *model.scenario->order;
+    return planner::StochasticOrder::weak;
+}
+
+planner::PlanRequest makeRequest(const PlanOptions& o, const LoadedModel& model) {
     planner::PlanRequest r;
-    for (const auto& w : o.weights) r.weights.push_back(parseWeights(w, pdfa.numClasses()));
+    r.order = orderFor(o, model);
+    const std::size_t n = planner::makeObjectives(*model.pdfa, r.order).size();
+    for (const auto& w : o.weights) r.weights.push_back(parseWeights(w, n));
     if (o.weights.empty() && o.random == 0 && !o.front)  // nothing asked: the equal-weight policy
-        r.weights.push_back(std::vector<double>(pdfa.numClasses(), 1.0 / pdfa.numClasses()));
+        r.weights.push_back(std::vector<double>(n, 1.0 / double(n)));
     r.randomCount = o.random;
     r.seed = o.seed;
     r.front = o.front;

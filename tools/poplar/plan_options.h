@@ -1,15 +1,18 @@
 #pragma once
-// The policy-selection options shared by plan, simulate, validate and render.
+// The planning options shared by plan, compare, simulate, validate and render.
 
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
+#include "model_source.h"
+#include "poplar/product/stochastic_order.h"
 #include "poplar/solve/plan.h"
 
 namespace poplar::cli {
 
 struct PlanOptions {
+    std::string order;                 ///< --order; empty when not given
     std::vector<std::string> weights;  ///< each "w1,...,wN"
     std::size_t random = 0;
     std::uint64_t seed = 1;
@@ -20,7 +23,10 @@ struct PlanOptions {
 
 void addPlanOptions(CLI::App& cmd, PlanOptions& options);
 
-/// The request for these options; weights are parsed against the PDFA's number of classes.
-planner::PlanRequest makeRequest(const PlanOptions& options, const planner::Pdfa& pdfa);
+/// The order to plan for: --order when given, else the scenario's `order:`, else weak.
+planner::StochasticOrder orderFor(const PlanOptions& options, const LoadedModel& model);
+
+/// The request for these options; weights are parsed against the order's number of objectives.
+planner::PlanRequest makeRequest(const PlanOptions& options, const LoadedModel& model);
 
 }  // namespace poplar::cli

@@ -123,6 +123,29 @@ nlohmann::json perName(const std::vector<std::string>& names, const std::vector<
 
 }  // namespace
 
+std::vector<PlannedPolicy> plannedPolicies(const planner::Plan& plan) {
+    std::vector<PlannedPolicy> out;
+    const auto add = [&](const std::string& source, std::size_t k, const std::vector<double>& weights,
+                         const std::vector<double>& outcomes, const std::vector<double>& value,
+                         const planner::Policy& policy) {
+        out.push_back({source, k + 1, source + " " + std::to_string(k + 1), weights, outcomes, value, &policy});
+    };
+    for (std::size_t k = 0; k < plan.weighted.size(); ++k) {
+        const planner::WeightedResult& r = plan.weighted[k];
+        add("weights", k, r.weights, r.outcomes, r.value, r.policy);
+    }
+    for (std::size_t k = 0; k < plan.random.size(); ++k) {
+        const planner::WeightedResult& r = plan.random[k];
+        add("random", k, r.weights, r.outcomes, r.value, r.policy);
+    }
+    if (plan.front)
+        for (std::size_t k = 0; k < plan.front->vertices.size(); ++k) {
+            const planner::FrontVertex& v = plan.front->vertices[k];
+            add("vertex", k, v.weights, v.outcomes, v.value, v.policy);
+        }
+    return out;
+}
+
 void addPolicySelectionOptions(CLI::App& cmd, PolicySelectionOptions& o) {
     addPlanOptions(cmd, o.plan);
     cmd.add_option("--policy", o.policy,
@@ -155,7 +178,7 @@ void checkSelection(const PolicySelectionOptions& o) {
 
 planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress,
                       bool policies) {
-    planner::PlanRequest request = makeRequest(options, *model.pdfa);
+    planner::PlanRequest request = makeRequest(options, model);
     if (!policies) request.weights.clear();  // the product and objectives only
     request.productOptions.progress = progress;
     request.frontOptions.progress = progress;

@@ -53,6 +53,18 @@ struct SelectedPolicy {
     nlohmann::json toJson(const planner::Pdfa& pdfa) const;
 };
 
+/// One policy of a plan, named as plan numbers it.
+struct PlannedPolicy {
+    std::string source;     ///< "weights", "random" or "vertex"
+    std::size_t index = 0;  ///< 1-based within its source
+    std::string name;       ///< e.g. "weights 1", "random 3", "vertex 7"
+    std::vector<double> weights, outcomes, value;
+    const planner::Policy* policy = nullptr;  ///< into the plan
+};
+
+/// Every policy of the plan: the --weights ones, then the --random ones, then the front's vertices.
+std::vector<PlannedPolicy> plannedPolicies(const planner::Plan& plan);
+
 /// The plan the options ask for (the product, its objectives and, with `policies`, every policy of --weights,
 /// --random, --front), with progress reported while the product and the front are built.
 planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress = {},

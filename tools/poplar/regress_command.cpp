@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "command.h"
@@ -23,6 +24,7 @@ namespace {
 
 struct RegressOptions {
     std::vector<std::string> paths;
+    std::string order;  // empty: each scenario's order
     std::string junit, json;
     bool update = false;
     int threads = 0;  // 0: one per core
@@ -42,9 +44,8 @@ void update(const eval::RegressionCase& c, const eval::Observed& observed) {
         std::printf("  %s: every expectation holds; nothing to update\n", c.file.c_str());
         return;
     }
-    const std::string text =
-        eval::withExpectSection(c.text, c.file, eval::renderExpectSection(u.expectations, c.pdfa.classNames()));
-    eval::parseExpectations(text, c.file, c.pdfa);  // the rewritten section must read back
+    const std::string text = eval::withExpectSection(c.text, c.file, eval::renderExpectSection(u.expectations));
+    eval::parseExpectations(text, c.file, c.pdfa, c.expectations.order);  // the rewritten section must read back
     base::writeFileAtomically(c.file, text);
     std::printf("  updated %s (%zu change%s):\n", c.file.c_str(), u.changes.size(), u.changes.size() == 1 ? "" : "s");
     for (const eval::ExpectationChange& ch : u.changes)
@@ -57,8 +58,10 @@ void run(const RegressOptions& o) {
     const std::vector<std::string> files =
         eval::regressionFiles(o.paths.empty() ? std::vector<std::string>{"scenarios"} : o.paths);
     // Every file and every expectation is read before anything runs, so that bad input fails fast.
+    std::optional<planner::StochasticOrder> order;
+    if (!o.order.empty()) order = planner::parseStochasticOrder(o.order, {"", 0, "--order"});
     std::vector<eval::RegressionCase> cases;
-    for (const std::string& file : files) cases.push_back(eval::loadRegressionCase(file));
+    for (const std::string& file : files) cases.push_back(eval::loadRegressionCase(file, order));
     if (o.update)  // the rewritten scenario replaces the old one through a temporary file in its folder
         for (const eval::RegressionCase& c : cases) probeWritableFolder(std::filesystem::path(c.file).parent_path());
 
@@ -89,6 +92,10 @@ void registerRegress(CLI::App& app, const GlobalOptions& /*global*/) {
         "regress", "Run the expectations of scenario files (default: the folder scenarios/) and report failures");
     cmd->add_option("paths", options->paths,
                     "Scenario files, or folders whose YAML files with a top-level `garden` key are run");
+    cmd->add_option("--order", options->order,
+                    "Check the entries that name no order under this stochastic order (weak, weak-star, strong) "
+                    "instead of the scenario's order: (else weak); a file without expectations records it")
+        ->check(CLI::IsMember({"weak", "weak-star", "strong"}));
     cmd->add_option("--junit", options->junit, "Also write the results as JUnit XML to this file");
     cmd->add_option("--json", options->json, "Also write the results as JSON to this file");
     cmd->add_flag("--update", options->update,

@@ -50,9 +50,10 @@ void printTable(const sim::RolloutSummary& s, const SelectedPolicy& selected, co
         std::printf("%-10s %10llu %10.4f %10.4f %10.4f\n", pdfa.classNames()[c].c_str(),
                     static_cast<unsigned long long>(s.classCounts[c]), frequency(s.classCounts[c], completed), p, se);
     }
-    std::printf("\n%-10s %10s %10s %10s\n", "objective", "count", "frequency", "predicted");
+    std::printf("\n%-18s %10s %10s %10s\n", "objective", "count", "frequency", "predicted");
     for (std::size_t i = 0; i < s.objectiveCounts.size(); ++i)
-        std::printf("%-10s %10llu %10.4f %10.4f\n", ("Z" + std::to_string(i + 1)).c_str(),
+        std::printf("%-18s %10llu %10.4f %10.4f\n",
+                    ("Z" + std::to_string(i + 1) + " " + selected.plan.objectives.names[i]).c_str(),
                     static_cast<unsigned long long>(s.objectiveCounts[i]), frequency(s.objectiveCounts[i], completed),
                     selected.value[i]);
 }
@@ -83,6 +84,7 @@ nlohmann::json summaryJson(const SimulateOptions& o, const sim::RolloutSummary& 
     if (o.engine == "physics") j["slots"] = o.slots;
     j["policy"] = selected.toJson(pdfa);
     j["classes"] = pdfa.classNames();
+    j["order"] = toString(selected.plan.objectives.order);
     j["counts"] = counts;
     j["frequencies"] = freq;
     j["objectives"] = objectives;

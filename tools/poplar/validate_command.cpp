@@ -79,19 +79,9 @@ void select(Selection& s, const LoadedModel& model, const PolicySelectionOptions
         return;
     }
     s.all.emplace(planFor(model, o.plan, progress));
-    const planner::Plan& plan = *s.all;
-    const auto add = [&](const std::string& source, std::size_t k, const planner::WeightedResult& r) {
+    for (PlannedPolicy& p : plannedPolicies(*s.all))
         s.candidates.push_back(
-            {{source + " " + std::to_string(k + 1), r.weights, r.outcomes, r.value}, {&r.policy}, {1.0}});
-    };
-    for (std::size_t k = 0; k < plan.weighted.size(); ++k) add("weights", k, plan.weighted[k]);
-    for (std::size_t k = 0; k < plan.random.size(); ++k) add("random", k, plan.random[k]);
-    if (plan.front)
-        for (std::size_t k = 0; k < plan.front->vertices.size(); ++k) {
-            const planner::FrontVertex& v = plan.front->vertices[k];
-            s.candidates.push_back(
-                {{"vertex " + std::to_string(k + 1), v.weights, v.outcomes, v.value}, {&v.policy}, {1.0}});
-        }
+            {{p.name, std::move(p.weights), std::move(p.outcomes), std::move(p.value)}, {p.policy}, {1.0}});
 }
 
 std::uint64_t rolloutCount(const ValidateOptions& o, std::size_t classes) {

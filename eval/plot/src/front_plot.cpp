@@ -33,7 +33,10 @@ std::vector<double> project(const std::vector<double>& value, const std::vector<
 
 std::string objectiveAxisName(const planner::Objectives& objectives, std::size_t i) {
     const std::string& name = objectives.names[i];
-    return std::popcount(objectives.classes[i]) == 1 ? "P(" + name + ")" : "P(" + name + " or better)";
+    // Weak objectives are named after their class; the other orders' names spell out their sets.
+    const bool orBetter =
+        objectives.order == planner::StochasticOrder::weak && std::popcount(objectives.classes[i]) > 1;
+    return orBetter ? "P(" + name + " or better)" : "P(" + name + ")";
 }
 
 std::vector<std::size_t> plottedObjectives(const FrontPlotInput& in) {

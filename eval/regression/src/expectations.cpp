@@ -9,6 +9,7 @@
 
 #include "poplar/base/errors.h"
 #include "poplar/base/yaml_reader.h"
+#include "poplar/product/orders.h"
 
 namespace poplar::eval {
 
@@ -33,10 +34,19 @@ std::vector<double> normalised(const std::vector<ExpectedNumber>& weights) {
     return out;
 }
 
+/// The names an entry's vector is keyed by, and how messages call them.
+struct KeyNames {
+    std::vector<std::string> names;
+    std::string member;  ///< e.g. "a class of the preferences"
+    std::string plural;  ///< e.g. "classes"
+    std::string each;    ///< e.g. "class"
+};
+
 /// The `expect:` section's values on top of the strict YAML reader: each number keeps the text it was written as.
 class Parser : public base::YamlReader {
   public:
-    Parser(std::string source, const planner::Pdfa& pdfa) : YamlReader(std::move(source)), pdfa_(pdfa) {}
+    Parser(std::string source, const planner::Pdfa& pdfa, planner::StochasticOrder order)
+        : YamlReader(std::move(source)), pdfa_(pdfa), order_(order) {}
 
     ExpectedNumber expectedNumber(const YAML::Node& n, const std::string& key) const {
         return {number(n, key), written(n)};
@@ -66,12 +76,29 @@ class Parser : public base::YamlReader {
         return written(n);
     }
 
-    /// One non-negative weight per class, with a positive sum.
-    std::vector<ExpectedNumber> weights(const YAML::Node& n, const std::string& key) const {
-        const std::size_t classes = pdfa_.numClasses();
-        if (!n.IsSequence() || n.size() != classes)
+    /// The entry's `order` when written, else the section's.
+    ExpectedOrder order(const YamlMap& f) const {
+        const YAML::Node n = f.get("order");
+        if (!n) return {order_, {}};
+        const Written w = choice(n, f.child("order"), {"weak", "weak-star", "strong"});
+        return {planner::parseStochasticOrder(w.text), w};
+    }
+
+    /// The objectives of `order` as the names of a value vector.
+    KeyNames objectiveNames(planner::StochasticOrder order) const {
+        return {planner::makeObjectives(pdfa_, order).names,
+                std::string("an objective of the ") + toString(order) + " order", "objectives", "objective"};
+    }
+    KeyNames classNames() const { return {pdfa_.classNames(), "a class of the preferences", "classes", "class"}; }
+
+    /// One non-negative weight per objective of `order`, with a positive sum.
+    std::vector<ExpectedNumber> weights(const YAML::Node& n, const std::string& key,
+                                        planner::StochasticOrder order) const {
+        const std::size_t count = planner::makeObjectives(pdfa_, order).size();
+        if (!n.IsSequence() || n.size() != count)
             fail(n, key,
-                 "expected a list of " + std::to_string(classes) + " weights (one per class), got " + kindOf(n) +
+                 "expected a list of " + std::to_string(count) + " weights (one per objective of the " +
+                     toString(order) + " order), got " + kindOf(n) +
                      (n.IsSequence() ? " of " + std::to_string(n.size()) : ""));
         std::vector<ExpectedNumber> out;
         double sum = 0;
@@ -83,11 +110,12 @@ class Parser : public base::YamlReader {
         return out;
     }
 
-    /// A mapping from every class name to a number.
-    ClassVector classVector(const YAML::Node& n, const std::string& key) const {
-        const std::vector<std::string>& names = pdfa_.classNames();
-        if (!n.IsMap()) fail(n, key, "expected a mapping from class name to number, got " + kindOf(n));
+    /// A mapping from every name to a number.
+    ClassVector classVector(const YAML::Node& n, const std::string& key, const KeyNames& keys) const {
+        const std::vector<std::string>& names = keys.names;
+        if (!n.IsMap()) fail(n, key, "expected a mapping from " + keys.each + " name to number, got " + kindOf(n));
         ClassVector out;
+        out.names = names;
         out.line = n.Mark().line + 1;
         out.entries.resize(names.size());
         std::vector<bool> seen(names.size(), false);
@@ -96,14 +124,14 @@ class Parser : public base::YamlReader {
             const std::string name = k.IsScalar() ? k.Scalar() : "";
             const auto it = std::find(names.begin(), names.end(), name);
             if (it == names.end())
-                fail(k, key + "." + name, "not a class of the preferences (classes: " + joined(names, ", ") + ")");
+                fail(k, key + "." + name, "not " + keys.member + " (" + keys.plural + ": " + joined(names, ", ") + ")");
             const auto c = static_cast<std::size_t>(it - names.begin());
             if (seen[c]) fail(k, key + "." + name, "duplicate key");
             seen[c] = true;
             out.entries[c] = expectedNumber(entry.second, key + "." + name);
         }
         for (std::size_t c = 0; c < names.size(); ++c)
-            if (!seen[c]) fail(n, key + "." + names[c], "missing: every class needs an entry");
+            if (!seen[c]) fail(n, key + "." + names[c], "missing: every " + keys.each + " needs an entry");
         return out;
     }
 
@@ -116,6 +144,7 @@ class Parser : public base::YamlReader {
 
   private:
     const planner::Pdfa& pdfa_;
+    planner::StochasticOrder order_;
 };
 
 std::vector<SizeExpectation> readModel(const Parser& p, const YAML::Node& n) {
@@ -129,21 +158,24 @@ std::vector<SizeExpectation> readModel(const Parser& p, const YAML::Node& n) {
 }
 
 PolicyExpectation readPolicy(const Parser& p, const YAML::Node& n, const std::string& key) {
-    const YamlMap f(p, n, key, {"weights", "tolerance", "value", "outcomes"});
+    const YamlMap f(p, n, key, {"weights", "order", "tolerance", "value", "outcomes"});
     PolicyExpectation out;
     out.line = f.line();
-    out.weights = p.weights(f.required("weights"), f.child("weights"));
+    out.order = p.order(f);
+    out.weights = p.weights(f.required("weights"), f.child("weights"), out.order.order);
     if (const YAML::Node t = f.get("tolerance")) out.tolerance = p.expectedNonNegative(t, f.child("tolerance"));
-    if (const YAML::Node v = f.get("value")) out.value = p.classVector(v, f.child("value"));
-    if (const YAML::Node o = f.get("outcomes")) out.outcomes = p.classVector(o, f.child("outcomes"));
+    if (const YAML::Node v = f.get("value"))
+        out.value = p.classVector(v, f.child("value"), p.objectiveNames(out.order.order));
+    if (const YAML::Node o = f.get("outcomes")) out.outcomes = p.classVector(o, f.child("outcomes"), p.classNames());
     if (!out.value && !out.outcomes) p.fail(n, key, "needs `value` or `outcomes` (or both)");
     return out;
 }
 
 FrontExpectation readFront(const Parser& p, const YAML::Node& n) {
-    const YamlMap f(p, n, "expect.front", {"epsilon", "vertices"});
+    const YamlMap f(p, n, "expect.front", {"order", "epsilon", "vertices"});
     FrontExpectation out;
     out.line = f.line();
+    out.order = p.order(f);
     const YAML::Node eps = f.required("epsilon");
     out.epsilon = p.expectedNumber(eps, f.child("epsilon"));
     if (!(out.epsilon.value > 0 && out.epsilon.value <= 1))
@@ -153,9 +185,10 @@ FrontExpectation readFront(const Parser& p, const YAML::Node& n) {
 }
 
 ValidationExpectation readValidation(const Parser& p, const YAML::Node& n, const std::string& key) {
-    const YamlMap f(p, n, key, {"engine", "seed", "rollouts", "alpha", "weights", "verdict"});
+    const YamlMap f(p, n, key, {"engine", "order", "seed", "rollouts", "alpha", "weights", "verdict"});
     ValidationExpectation out;
     out.line = f.line();
+    out.order = p.order(f);
     out.engineWritten = p.choice(f.required("engine"), f.child("engine"), {"physics", "model"});
     out.engine = out.engineWritten.text;
     out.seed = p.count(f.required("seed"), f.child("seed"));
@@ -168,7 +201,7 @@ ValidationExpectation readValidation(const Parser& p, const YAML::Node& n, const
     if (const YAML::Node w = f.get("weights")) {
         p.expectNonEmptyList(w, f.child("weights"), "weight vectors [[w1, ...], ...]");
         for (std::size_t i = 0; i < w.size(); ++i)
-            out.weights.push_back(p.weights(w[i], indexed(f.child("weights"), i)));
+            out.weights.push_back(p.weights(w[i], indexed(f.child("weights"), i), out.order.order));
     }
     out.verdictWritten = p.choice(f.required("verdict"), f.child("verdict"), {"PASS", "FAIL"});
     out.verdict = out.verdictWritten.text == "PASS" ? Verdict::Pass : Verdict::Fail;
@@ -228,8 +261,8 @@ double PolicyExpectation::tol() const { return tolerance ? tolerance->value : kD
 
 std::vector<double> PolicyExpectation::normalisedWeights() const { return normalised(weights); }
 
-std::vector<std::vector<double>> ValidationExpectation::policies(std::size_t classes) const {
-    if (weights.empty()) return {std::vector<double>(classes, 1.0 / static_cast<double>(classes))};
+std::vector<std::vector<double>> ValidationExpectation::policies(std::size_t objectives) const {
+    if (weights.empty()) return {std::vector<double>(objectives, 1.0 / static_cast<double>(objectives))};
     std::vector<std::vector<double>> out;
     for (const auto& w : weights) out.push_back(normalised(w));
     return out;
@@ -247,10 +280,10 @@ std::optional<ExpectSection> findExpectSection(const std::string& yamlText, cons
 }
 
 std::optional<Expectations> parseExpectations(const std::string& yamlText, const std::string& sourceName,
-                                              const planner::Pdfa& pdfa) {
+                                              const planner::Pdfa& pdfa, planner::StochasticOrder order) {
     const auto found = locate(base::parseYaml(yamlText, sourceName), sourceName);
     if (!found) return std::nullopt;
-    const Parser p(sourceName, pdfa);
+    const Parser p(sourceName, pdfa, order);
     const YAML::Node& n = found->second;
     if (!n.IsMap() || n.size() == 0)
         p.fail(found->first, "expect", "expected a mapping with at least one of model, policies, front, validation");
@@ -258,6 +291,7 @@ std::optional<Expectations> parseExpectations(const std::string& yamlText, const
     Expectations e;
     e.file = sourceName;
     e.line = found->first.Mark().line + 1;
+    e.order = order;
     if (const YAML::Node m = f.get("model")) e.sizes = readModel(p, m);
     if (const YAML::Node ps = f.get("policies")) {
         p.expectNonEmptyList(ps, "expect.policies", "policies");

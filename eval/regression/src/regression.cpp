@@ -12,6 +12,7 @@
 #include "poplar/garden/garden_mdp.h"
 #include "poplar/garden/physics_executor.h"
 #include "poplar/io/pdfa_yaml.h"
+#include "poplar/product/orders.h"
 #include "poplar/rollout/model_sampler.h"
 #include "poplar/rollout/rollout_policy.h"
 #include "poplar/solve/plan.h"
@@ -55,8 +56,9 @@ CheckResult makeCheck(std::string name, int line, nlohmann::json expected, nlohm
 
 /// A vector check: every entry within tolerance. The message lists the entries that are not.
 CheckResult vectorCheck(const std::string& file, const std::string& key, const ClassVector& expected,
-                        const std::vector<double>& got, double tolerance, const std::vector<std::string>& names) {
+                        const std::vector<double>& got, double tolerance) {
     CheckResult r = makeCheck(key, expected.line, toJson(expected.values()), toJson(got));
+    const std::vector<std::string>& names = expected.names;
     std::string differences;
     for (std::size_t c = 0; c < names.size(); ++c) {
         const double e = expected.entries[c].value;
@@ -105,71 +107,54 @@ std::vector<std::string> regressionFiles(const std::vector<std::string>& paths) 
     return files;
 }
 
-RegressionCase loadRegressionCase(const std::string& file) {
+RegressionCase loadRegressionCase(const std::string& file, std::optional<planner::StochasticOrder> order) {
     std::string text = base::readTextFile(file, "scenario file");
     sim::Scenario scenario = sim::parseScenario(text, file);
     if (scenario.preferences.empty())
         throw base::InputError(base::SourceLocation{file, 0, "preferences"},
                                "missing: a regression run needs the preferences");
     planner::Pdfa pdfa = planner::loadPdfa(scenario.preferences);
-    std::optional<Expectations> parsed = parseExpectations(text, file, pdfa);
+    const planner::StochasticOrder entries = order.value_or(scenario.order.value_or(planner::StochasticOrder::weak));
+    std::optional<Expectations> parsed = parseExpectations(text, file, pdfa, entries);
     const bool hasSection = parsed.has_value();
-    Expectations expectations = hasSection ? std::move(*parsed) : defaultExpectations(file, pdfa);
+    Expectations expectations = hasSection ? std::move(*parsed) : defaultExpectations(file, pdfa, entries);
     return RegressionCase{file,       std::move(text),        std::move(scenario), std::move(pdfa),
                           hasSection, std::move(expectations)};
 }
 
-Expectations defaultExpectations(const std::string& file, const planner::Pdfa& pdfa) {
+Expectations defaultExpectations(const std::string& file, const planner::Pdfa& pdfa, planner::StochasticOrder order) {
     Expectations e;
     e.file = file;
+    e.order = order;
     for (ModelSize s : kModelSizes) e.sizes.push_back({s, {}});
+    const planner::Objectives objectives = planner::makeObjectives(pdfa, order);
     PolicyExpectation equal;
-    equal.weights.assign(pdfa.numClasses(), ExpectedNumber{1, {"1", 0}});
-    equal.value = ClassVector{std::vector<ExpectedNumber>(pdfa.numClasses()), 0};
-    equal.outcomes = equal.value;
+    // Another order than the paper's is written out, so that the file says which order its numbers are for.
+    if (order != planner::StochasticOrder::weak) equal.order = {order, {toString(order), 0}};
+    equal.weights.assign(objectives.size(), ExpectedNumber{1, {"1", 0}});
+    equal.value = ClassVector{objectives.names, std::vector<ExpectedNumber>(objectives.size()), 0};
+    equal.outcomes = ClassVector{pdfa.classNames(), std::vector<ExpectedNumber>(pdfa.numClasses()), 0};
     e.policies.push_back(std::move(equal));
     return e;
 }
 
-Observed observe(const RegressionCase& c, const RegressionOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
+namespace {
+
+/// Runs every validation of `e` under `order` on the plan of that order; `start[i]` is the index in
+/// plan.weighted of validation i's first policy.
+void runValidations(const RegressionCase& c, const sim::GardenMdp& garden, const planner::Plan& plan,
+                    planner::StochasticOrder order, const std::vector<std::size_t>& start,
+                    const RegressionOptions& options, Observed& o) {
     const Expectations& e = c.expectations;
-    const std::size_t classes = c.pdfa.numClasses();
-    const sim::GardenMdp garden(c.scenario);
-
-    // One weighted solve per policy expectation, then per validated policy.
-    planner::PlanRequest request;
-    for (const PolicyExpectation& p : e.policies) request.weights.push_back(p.normalisedWeights());
-    std::vector<std::size_t> validationStart;
-    for (const ValidationExpectation& v : e.validations) {
-        validationStart.push_back(request.weights.size());
-        for (const std::vector<double>& w : v.policies(classes)) request.weights.push_back(w);
-    }
-    request.front = e.front.has_value();
-    if (e.front) request.frontOptions.epsilon = e.front->epsilon.value;
-    request.solverOptions.threads = static_cast<std::size_t>(std::max(1, options.threads));
-    const planner::Plan plan = planner::makePlan(garden.mdp(), c.pdfa, request);
-
-    Observed o;
-    o.sizes[static_cast<std::size_t>(ModelSize::MdpStates)] = plan.mdpStates;
-    o.sizes[static_cast<std::size_t>(ModelSize::MdpTransitions)] = plan.mdpTransitions;
-    o.sizes[static_cast<std::size_t>(ModelSize::ProductStates)] = plan.product.model.numStates();
-    o.sizes[static_cast<std::size_t>(ModelSize::ProductTransitions)] = plan.product.model.numTransitions();
-    for (std::size_t k = 0; k < e.policies.size(); ++k)
-        o.policies.push_back({plan.weighted[k].value, plan.weighted[k].outcomes});
-    if (plan.front) {
-        o.frontVertices = plan.front->vertices.size();
-        o.frontGap = plan.front->gap;
-    }
-
     for (std::size_t i = 0; i < e.validations.size(); ++i) {
         const ValidationExpectation& v = e.validations[i];
+        if (v.order.order != order) continue;
         const auto rolloutsStart = std::chrono::steady_clock::now();
         std::vector<PolicyPrediction> predictions;
         std::vector<RolloutTally> tallies;
-        const std::size_t count = v.policies(classes).size();
+        const std::size_t count = v.policies(plan.objectives.size()).size();
         for (std::size_t k = 0; k < count; ++k) {
-            const planner::WeightedResult& r = plan.weighted[validationStart[i] + k];
+            const planner::WeightedResult& r = plan.weighted[start[i] + k];
             const sim::RolloutPolicy policy(plan.product, r.policy);
             std::unique_ptr<sim::RolloutEngine> engine;
             if (v.engine == "physics")
@@ -190,7 +175,63 @@ Observed observe(const RegressionCase& c, const RegressionOptions& options) {
         Observed::Validation ov{result.verdict, {}, secondsSince(rolloutsStart)};
         for (const PolicyValidation& pv : result.policies)
             for (const std::string& reason : pv.reasons) ov.reasons.push_back(pv.prediction.name + ": " + reason);
-        o.validations.push_back(std::move(ov));
+        o.validations[i] = std::move(ov);
+    }
+}
+
+}  // namespace
+
+Observed observe(const RegressionCase& c, const RegressionOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const Expectations& e = c.expectations;
+    const sim::GardenMdp garden(c.scenario);
+
+    // The orders the entries are checked under (the section's when no entry names one); one plan each.
+    std::vector<planner::StochasticOrder> orders;
+    auto use = [&](planner::StochasticOrder order) {
+        if (std::find(orders.begin(), orders.end(), order) == orders.end()) orders.push_back(order);
+    };
+    for (const PolicyExpectation& p : e.policies) use(p.order.order);
+    if (e.front) use(e.front->order.order);
+    for (const ValidationExpectation& v : e.validations) use(v.order.order);
+    if (orders.empty()) use(e.order);
+
+    Observed o;
+    o.policies.resize(e.policies.size());
+    o.validations.resize(e.validations.size());
+    for (const planner::StochasticOrder order : orders) {
+        // One weighted solve per policy expectation of this order, then per validated policy.
+        planner::PlanRequest request;
+        request.order = order;
+        const std::size_t objectives = planner::makeObjectives(c.pdfa, order).size();
+        std::vector<std::size_t> policyAt(e.policies.size()), validationStart(e.validations.size());
+        for (std::size_t k = 0; k < e.policies.size(); ++k)
+            if (e.policies[k].order.order == order) {
+                policyAt[k] = request.weights.size();
+                request.weights.push_back(e.policies[k].normalisedWeights());
+            }
+        for (std::size_t i = 0; i < e.validations.size(); ++i)
+            if (e.validations[i].order.order == order) {
+                validationStart[i] = request.weights.size();
+                for (const std::vector<double>& w : e.validations[i].policies(objectives)) request.weights.push_back(w);
+            }
+        request.front = e.front && e.front->order.order == order;
+        if (request.front) request.frontOptions.epsilon = e.front->epsilon.value;
+        request.solverOptions.threads = static_cast<std::size_t>(std::max(1, options.threads));
+        const planner::Plan plan = planner::makePlan(garden.mdp(), c.pdfa, request);
+
+        o.sizes[static_cast<std::size_t>(ModelSize::MdpStates)] = plan.mdpStates;
+        o.sizes[static_cast<std::size_t>(ModelSize::MdpTransitions)] = plan.mdpTransitions;
+        o.sizes[static_cast<std::size_t>(ModelSize::ProductStates)] = plan.product.model.numStates();
+        o.sizes[static_cast<std::size_t>(ModelSize::ProductTransitions)] = plan.product.model.numTransitions();
+        for (std::size_t k = 0; k < e.policies.size(); ++k)
+            if (e.policies[k].order.order == order)
+                o.policies[k] = {plan.weighted[policyAt[k]].value, plan.weighted[policyAt[k]].outcomes};
+        if (plan.front) {
+            o.frontVertices = plan.front->vertices.size();
+            o.frontGap = plan.front->gap;
+        }
+        runValidations(c, garden, plan, order, validationStart, options, o);
     }
     o.seconds = secondsSince(start);
     return o;
@@ -218,16 +259,14 @@ ScenarioReport compare(const RegressionCase& c, const Observed& observed) {
     for (const SizeExpectation& s : e.sizes)
         report.checks.push_back(
             countCheck(file, std::string("expect.model.") + keyOf(s.size), s.count, observed.size(s.size)));
-    const std::vector<std::string>& names = c.pdfa.classNames();
     for (std::size_t k = 0; k < e.policies.size(); ++k) {
         const PolicyExpectation& p = e.policies[k];
         const std::string key = "expect.policies[" + std::to_string(k) + "]";
         if (p.value)
-            report.checks.push_back(
-                vectorCheck(file, key + ".value", *p.value, observed.policies[k].value, p.tol(), names));
+            report.checks.push_back(vectorCheck(file, key + ".value", *p.value, observed.policies[k].value, p.tol()));
         if (p.outcomes)
             report.checks.push_back(
-                vectorCheck(file, key + ".outcomes", *p.outcomes, observed.policies[k].outcomes, p.tol(), names));
+                vectorCheck(file, key + ".outcomes", *p.outcomes, observed.policies[k].outcomes, p.tol()));
     }
     if (e.front)
         report.checks.push_back(countCheck(file, "expect.front.vertices", e.front->vertices, *observed.frontVertices,

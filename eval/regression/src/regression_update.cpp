@@ -1,5 +1,8 @@
 #include "poplar/regression/regression_update.h"
 
+#include <algorithm>
+#include <cctype>
+
 namespace poplar::eval {
 
 namespace {
@@ -13,10 +16,28 @@ std::string listOf(const std::vector<ExpectedNumber>& xs) {
     return out + "]";
 }
 
-std::string mapOf(const std::vector<std::string>& names, const ClassVector& v) {
+/// A name as a key of a flow mapping: plain when it can be, else double-quoted (e.g. "up{p2,p3}").
+std::string keyText(const std::string& name) {
+    const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '(' || ch == ')' ||
+               ch == '.';
+    });
+    if (plain && name.front() != '-') return name;
+    std::string out = "\"";
+    for (char ch : name) out += ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
+    return out + "\"";
+}
+
+std::string mapOf(const ClassVector& v) {
     std::string out = "{";
-    for (std::size_t c = 0; c < names.size(); ++c) out += (c ? ", " : "") + names[c] + ": " + textOf(v.entries[c]);
+    for (std::size_t c = 0; c < v.names.size(); ++c)
+        out += (c ? ", " : "") + keyText(v.names[c]) + ": " + textOf(v.entries[c]);
     return out + "}";
+}
+
+/// The line `order: ...` at `indent` when the entry wrote its order.
+std::string orderLine(const ExpectedOrder& order, const std::string& indent) {
+    return order.written.text.empty() ? "" : indent + "order: " + order.written.text + "\n";
 }
 
 /// Records and applies the changes of one update.
@@ -34,9 +55,9 @@ class Updater {
         change(key, x.written, textOf(x), numberText(got));
         x = {got, {}};
     }
-    void vector(ClassVector& v, const std::vector<double>& got, double tolerance, const std::string& key,
-                const std::vector<std::string>& names) {
-        for (std::size_t c = 0; c < names.size(); ++c) number(v.entries[c], got[c], tolerance, key + "." + names[c]);
+    void vector(ClassVector& v, const std::vector<double>& got, double tolerance, const std::string& key) {
+        for (std::size_t c = 0; c < v.names.size(); ++c)
+            number(v.entries[c], got[c], tolerance, key + "." + v.names[c]);
     }
     void verdict(ValidationExpectation& v, Verdict got, const std::string& key) {
         if (v.verdict == got) return;
@@ -61,12 +82,11 @@ ExpectationsUpdate updateExpectations(const RegressionCase& c, const Observed& o
     Updater u(update, !c.hasSection);
     for (SizeExpectation& s : e.sizes)
         u.count(s.count, observed.size(s.size), std::string("expect.model.") + keyOf(s.size));
-    const std::vector<std::string>& names = c.pdfa.classNames();
     for (std::size_t k = 0; k < e.policies.size(); ++k) {
         PolicyExpectation& p = e.policies[k];
         const std::string key = "expect.policies[" + std::to_string(k) + "]";
-        if (p.value) u.vector(*p.value, observed.policies[k].value, p.tol(), key + ".value", names);
-        if (p.outcomes) u.vector(*p.outcomes, observed.policies[k].outcomes, p.tol(), key + ".outcomes", names);
+        if (p.value) u.vector(*p.value, observed.policies[k].value, p.tol(), key + ".value");
+        if (p.outcomes) u.vector(*p.outcomes, observed.policies[k].outcomes, p.tol(), key + ".outcomes");
     }
     if (e.front) u.count(e.front->vertices, *observed.frontVertices, "expect.front.vertices");
     for (std::size_t i = 0; i < e.validations.size(); ++i)
@@ -75,7 +95,7 @@ ExpectationsUpdate updateExpectations(const RegressionCase& c, const Observed& o
     return update;
 }
 
-std::string renderExpectSection(const Expectations& e, const std::vector<std::string>& classNames) {
+std::string renderExpectSection(const Expectations& e) {
     std::string out = "expect:\n";
     if (!e.sizes.empty()) {
         out += "  model:\n";
@@ -86,18 +106,20 @@ std::string renderExpectSection(const Expectations& e, const std::vector<std::st
         out += "  policies:\n";
         for (const PolicyExpectation& p : e.policies) {
             out += "    - weights: " + listOf(p.weights) + "\n";
+            out += orderLine(p.order, "      ");
             if (p.tolerance) out += "      tolerance: " + textOf(*p.tolerance) + "\n";
-            if (p.value) out += "      value: " + mapOf(classNames, *p.value) + "\n";
-            if (p.outcomes) out += "      outcomes: " + mapOf(classNames, *p.outcomes) + "\n";
+            if (p.value) out += "      value: " + mapOf(*p.value) + "\n";
+            if (p.outcomes) out += "      outcomes: " + mapOf(*p.outcomes) + "\n";
         }
     }
     if (e.front)
-        out += "  front:\n    epsilon: " + textOf(e.front->epsilon) + "\n    vertices: " + textOf(e.front->vertices) +
-               "\n";
+        out += "  front:\n" + orderLine(e.front->order, "    ") + "    epsilon: " + textOf(e.front->epsilon) +
+               "\n    vertices: " + textOf(e.front->vertices) + "\n";
     if (!e.validations.empty()) {
         out += "  validation:\n";
         for (const ValidationExpectation& v : e.validations) {
             out += "    - engine: " + v.engine + "\n";
+            out += orderLine(v.order, "      ");
             out += "      seed: " + textOf(v.seed) + "\n";
             out += "      rollouts: " + textOf(v.rollouts) + "\n";
             if (v.alpha) out += "      alpha: " + textOf(*v.alpha) + "\n";

@@ -112,6 +112,7 @@ nlohmann::json reportJson(const ValidationResult& result, const ReportContext& c
     j["interval"] = {{"method", toString(o.interval)}, {"level", o.level}};
     j["gof"] = {{"min_expected", o.gof.minExpected}, {"seed", o.gof.seed}};
     j["classes"] = result.classNames;
+    j["order"] = toString(result.order);
     j["objectives"] = result.objectiveNames;
     j["verdict"] = toString(result.verdict);
     j["failures"] = result.failures();

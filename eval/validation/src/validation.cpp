@@ -175,6 +175,7 @@ ValidationResult validate(const std::vector<std::string>& classNames, const plan
                     static_cast<double>(tallies.size()));
     ValidationResult result;
     result.classNames = classNames;
+    result.order = objectives.order;
     result.objectiveNames = objectives.names;
     result.options = options;
     GofOptions gof = options.gof;

@@ -4,6 +4,8 @@
 #include <bit>
 #include <string>
 
+#include "poplar/base/errors.h"
+
 namespace poplar::planner {
 
 namespace {
@@ -66,6 +68,7 @@ Objectives strongObjectives(const Pdfa& pdfa) {
                      [](ClassMask a, ClassMask b) { return std::popcount(a) < std::popcount(b); });
     antichains.push_back(0);
     Objectives o;
+    o.order = StochasticOrder::strong;
     for (ClassMask members : antichains) {
         ClassMask up = 0;
         for (std::uint32_t c = 0; c < pdfa.numClasses(); ++c)
@@ -79,30 +82,12 @@ Objectives strongObjectives(const Pdfa& pdfa) {
 
 }  // namespace
 
-const char* toString(StochasticOrder order) {
-    switch (order) {
-        case StochasticOrder::weak:
-            return "weak";
-        case StochasticOrder::weakStar:
-            return "weak-star";
-        case StochasticOrder::strong:
-            return "strong";
-    }
-    POPLAR_ASSERT(false, "unknown stochastic order");
-    return "";
-}
-
-StochasticOrder parseStochasticOrder(std::string_view text, const base::SourceLocation& where) {
-    for (StochasticOrder order : kStochasticOrders)
-        if (text == toString(order)) return order;
-    throw base::InputError(where, "'" + std::string(text) + "' is not a stochastic order (weak, weak-star or strong)");
-}
-
 Objectives makeObjectives(const Pdfa& pdfa, StochasticOrder order) {
     if (order == StochasticOrder::strong) return strongObjectives(pdfa);
     // Distinct classes have distinct up- and down-closures (the preference is antisymmetric): no duplicates.
     const std::vector<ClassMask> down = downClosures(pdfa);
     Objectives o;
+    o.order = order;
     for (std::uint32_t c = 0; c < pdfa.numClasses(); ++c) {
         if (order == StochasticOrder::weak) {
             o.names.push_back(pdfa.classNames()[c]);
@@ -130,6 +115,15 @@ Dominance dominance(const Pdfa& pdfa, StochasticOrder order, const std::vector<d
     POPLAR_ASSERT(a.size() == pdfa.numClasses() && b.size() == pdfa.numClasses(), "one probability per class");
     const Objectives o = makeObjectives(pdfa, order);
     return compareValues(o.valueOf(a), o.valueOf(b), tol);
+}
+
+Comparison compareDistributions(const Pdfa& pdfa, StochasticOrder order, const std::vector<double>& a,
+                                const std::vector<double>& b, double tol) {
+    const Dominance ab = dominance(pdfa, order, a, b, tol), ba = dominance(pdfa, order, b, a, tol);
+    if (ab.weakly && ba.weakly) return Comparison::equal;
+    if (ab.strictly) return Comparison::better;
+    if (ba.strictly) return Comparison::worse;
+    return Comparison::incomparable;
 }
 
 }  // namespace poplar::planner

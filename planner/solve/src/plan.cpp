@@ -39,7 +39,7 @@ Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& reques
     plan.mdpTransitions = mdp.model().numTransitions();
     auto t = std::chrono::steady_clock::now();
     plan.product = buildProduct(mdp, pdfa, request.productOptions);
-    plan.objectives = makeObjectives(pdfa);
+    plan.objectives = makeObjectives(pdfa, request.order);
     plan.timings.product = secondsSince(t);
 
     const WeightedSolver solver(plan.product, plan.objectives, request.solverOptions);
@@ -64,6 +64,7 @@ nlohmann::json planToJson(const Plan& plan, const Pdfa& pdfa, const PlanRequest&
                   {"product_choices", plan.product.model.numRows()},
                   {"product_transitions", plan.product.model.numTransitions()}};
     j["classes"] = pdfa.classNames();
+    j["order"] = toString(plan.objectives.order);
     j["objectives"] = nlohmann::json::array();
     for (std::size_t i = 0; i < plan.objectives.size(); ++i) {
         std::vector<std::string> members;

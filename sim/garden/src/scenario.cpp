@@ -122,7 +122,7 @@ void readSim(const Reader& r, const YAML::Node& n, SimConfig& sim) {
 Scenario readScenario(const Reader& r, const YAML::Node& root, const std::string& sourceName) {
     Scenario s;
     s.sourceFile = sourceName;
-    YamlMap top(r, root, "", {"name", "garden", "bee", "bird", "rain", "preferences", "sim", "expect"});
+    YamlMap top(r, root, "", {"name", "garden", "bee", "bird", "rain", "preferences", "order", "sim", "expect"});
     s.name = r.readString(top.required("name"), "name");
 
     YamlMap garden(r, top.required("garden"), "garden", {"width", "height", "flowers"});
@@ -150,6 +150,11 @@ Scenario readScenario(const Reader& r, const YAML::Node& root, const std::string
         std::filesystem::path pref = r.readString(top.get("preferences"), "preferences");
         if (pref.is_relative()) pref = std::filesystem::path(sourceName).parent_path() / pref;
         s.preferences = pref.lexically_normal().string();
+    }
+    if (top.has("order")) {
+        const YAML::Node order = top.get("order");
+        s.order = planner::parseStochasticOrder(r.readString(order, "order"),
+                                                base::SourceLocation{r.source(), YamlReader::lineOf(order), "order"});
     }
     if (top.has("sim")) readSim(r, top.get("sim"), s.sim);
     // `expect:` belongs to the regression checker, which reads it from the file itself.

@@ -23,7 +23,8 @@ struct FrontPlotInput {
     std::string title;
 };
 
-/// Axis name of objective i: "P(c)" when Z_i is the single class c, else "P(c or better)".
+/// Axis name of objective i: for the weak order "P(c)" when Z_i is the single class c, else "P(c or better)";
+/// for the others "P(name)", e.g. "P(not-down(p3))" or "P(up{p2,p3})".
 std::string objectiveAxisName(const planner::Objectives& objectives, std::size_t i);
 
 /// The objectives to plot: the front's free objectives when a front is given; otherwise those on which the

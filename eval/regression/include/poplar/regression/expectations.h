@@ -5,20 +5,22 @@
 /// ```yaml
 /// expect:                      # must be the last top-level section of the file
 ///   model: {mdp_states: 10460, mdp_transitions: 280643, product_states: 36649, product_transitions: 946467}
-///   policies:                  # one solve per weight vector (one weight per class, normalised)
+///   policies:                  # one solve per weight vector (one weight per objective, normalised)
 ///     - weights: [0.25, 0.25, 0.25, 0.25]
+///       order: weak            # optional (default: the scenario's `order:`, else weak): whose objectives
 ///       tolerance: 1e-9        # optional (default 1e-9): largest allowed |expected - got| of each entry
-///       value: {p1: 0.2406, p2: 0.2933, p3: 0.9393, p4: 1}      # V_i per objective (named after its class)
+///       value: {p1: 0.2406, p2: 0.2933, p3: 0.9393, p4: 1}      # V_i per objective, by objective name
 ///       outcomes: {p1: 0.2406, p2: 0.0527, p3: 0.6986, p4: 0.0081}  # probability of each class
-///   front: {epsilon: 1e-3, vertices: 18}  # vertices of the exact convex front computed at this epsilon
+///   front: {epsilon: 1e-3, vertices: 18}  # vertices of the exact convex front at this epsilon (`order` optional)
 ///   validation:                # rollouts of the policies of the given weights, judged by eval::validate
 ///     - {engine: physics, seed: 1, rollouts: 2000, weights: [[0.25, 0.25, 0.25, 0.25]], verdict: PASS}
 /// ```
 ///
 /// Every key is optional except that a policy needs `weights` and `value` and/or `outcomes`, a front both keys,
 /// and a validation `engine`, `seed`, `rollouts` and `verdict` (`weights` defaults to the equal weights, `alpha`
-/// to 0.01). Every number keeps the line and the text it was written with, so that messages name the line and an
-/// update re-emits what it does not change verbatim.
+/// to 0.01). A policy, the front and a validation may name the stochastic `order` they are checked under. Every number
+/// keeps the line and the text it was written with, so that messages name the line and an update re-emits what it does
+/// not change verbatim.
 
 #include <cstdint>
 #include <optional>
@@ -26,6 +28,7 @@
 #include <vector>
 
 #include "poplar/automata/pdfa.h"
+#include "poplar/product/stochastic_order.h"
 #include "poplar/validation/validation.h"
 
 namespace poplar::eval {
@@ -64,8 +67,10 @@ struct SizeExpectation {
     ExpectedCount count;
 };
 
-/// One entry per class of the PDFA, in class order (the file keys them by class name, in any order).
+/// One entry per name, in the names' order (the file keys them by name, in any order): the classes of the PDFA
+/// for outcomes, the objectives of the order for values.
 struct ClassVector {
+    std::vector<std::string> names;
     std::vector<ExpectedNumber> entries;
     int line = 0;  ///< line of the key (`value:` or `outcomes:`)
 
@@ -73,10 +78,17 @@ struct ClassVector {
 };
 
 /// The solve of one weight vector.
+/// The order an entry is checked under, and how the file wrote it (no text: inherited, not written).
+struct ExpectedOrder {
+    planner::StochasticOrder order = planner::StochasticOrder::weak;
+    Written written;
+};
+
 struct PolicyExpectation {
-    std::vector<ExpectedNumber> weights;  ///< as written (one per class); normalised when solving
+    std::vector<ExpectedNumber> weights;  ///< as written (one per objective); normalised when solving
+    ExpectedOrder order;
     std::optional<ExpectedNumber> tolerance;
-    std::optional<ClassVector> value;     ///< V_i, one per objective (objective i is named after class i)
+    std::optional<ClassVector> value;     ///< V_i, one per objective of the order
     std::optional<ClassVector> outcomes;  ///< probability of each class
     int line = 0;                         ///< line of the entry
 
@@ -89,6 +101,7 @@ struct PolicyExpectation {
 
 /// The number of vertices of the exact convex front computed with `epsilon`.
 struct FrontExpectation {
+    ExpectedOrder order;
     ExpectedNumber epsilon;
     ExpectedCount vertices;
     int line = 0;
@@ -99,6 +112,7 @@ struct FrontExpectation {
 struct ValidationExpectation {
     std::string engine;  ///< "physics" or "model"
     Written engineWritten;
+    ExpectedOrder order;
     ExpectedCount seed;
     ExpectedCount rollouts;
     std::optional<ExpectedNumber> alpha;  ///< family-wise level; default ValidationOptions::alpha
@@ -108,8 +122,9 @@ struct ValidationExpectation {
     Written verdictWritten;
     int line = 0;
 
-    /// The normalised weight vectors of the validated policies (the equal weights when none are written).
-    std::vector<std::vector<double>> policies(std::size_t classes) const;
+    /// The normalised weight vectors of the validated policies (the equal weights over `objectives` objectives
+    /// when none are written).
+    std::vector<std::vector<double>> policies(std::size_t objectives) const;
     double alphaValue() const;
 };
 
@@ -117,8 +132,9 @@ inline constexpr std::uint64_t kMaxValidationRollouts = 100'000'000;
 
 /// A parsed `expect:` section.
 struct Expectations {
-    std::string file;  ///< the scenario file
-    int line = 0;      ///< line of `expect:`
+    std::string file;                                                 ///< the scenario file
+    int line = 0;                                                     ///< line of `expect:`
+    planner::StochasticOrder order = planner::StochasticOrder::weak;  ///< of the entries that name none
     std::vector<SizeExpectation> sizes;
     std::vector<PolicyExpectation> policies;
     std::optional<FrontExpectation> front;
@@ -137,9 +153,11 @@ struct ExpectSection {
 std::optional<ExpectSection> findExpectSection(const std::string& yamlText, const std::string& sourceName);
 
 /// Parses the `expect:` section of scenario YAML text read from `sourceName`, against the scenario's PDFA
-/// (class names, number of weights). Throws InputError naming the file, the line and the dotted key (e.g.
+/// (class names; the objectives of each entry's order: number of weights, value names); entries without an
+/// `order` take `order`. Throws InputError naming the file, the line and the dotted key (e.g.
 /// `expect.policies[0].outcomes.p5`) of any problem; unknown and duplicate keys are errors. No section: nullopt.
 std::optional<Expectations> parseExpectations(const std::string& yamlText, const std::string& sourceName,
-                                              const planner::Pdfa& pdfa);
+                                              const planner::Pdfa& pdfa,
+                                              planner::StochasticOrder order = planner::StochasticOrder::weak);
 
 }  // namespace poplar::eval

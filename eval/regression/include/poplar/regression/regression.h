@@ -32,13 +32,18 @@ struct RegressionCase {
     Expectations expectations;  ///< the section; without one, defaultExpectations (what an update records)
 };
 
-/// Reads a scenario file, its PDFA and its expectations. Throws InputError naming the file, line and key of any
-/// problem in any of them (e.g. a class name that the PDFA does not have, or a weight vector of the wrong length).
-RegressionCase loadRegressionCase(const std::string& file);
+/// Reads a scenario file, its PDFA and its expectations. Entries that name no `order` are checked under `order`
+/// when given (`regress --order`), else under the scenario's `order:`, else the weak order. Throws InputError
+/// naming the file, line and key of any problem in any of them (e.g. a class name that the PDFA does not have, or
+/// a weight vector of the wrong length).
+RegressionCase loadRegressionCase(const std::string& file,
+                                  std::optional<planner::StochasticOrder> order = std::nullopt);
 
 /// What an update records for a file without expectations: all four model sizes and the equal-weight policy
-/// (weights all 1) with its value and outcomes. The counts and numbers are placeholders until observed.
-Expectations defaultExpectations(const std::string& file, const planner::Pdfa& pdfa);
+/// (weights all 1) under `order` (written as the entry's `order` unless weak) with its value and outcomes. The
+/// counts and numbers are placeholders until observed.
+Expectations defaultExpectations(const std::string& file, const planner::Pdfa& pdfa,
+                                 planner::StochasticOrder order = planner::StochasticOrder::weak);
 
 struct RegressionOptions {
     int threads = 1;  ///< for the solves and the rollouts; results do not depend on it

@@ -27,12 +27,13 @@ struct ExpectationsUpdate {
 
 /// The case's expectations with every entry that does not hold replaced by what was observed (model sizes and the
 /// front's vertex count when they differ, value and outcome entries beyond their tolerance, verdicts). Settings
-/// (weights, tolerances, epsilon, engine, seed, rollouts, alpha) are kept. A case without a section gets
+/// (weights, orders, tolerances, epsilon, engine, seed, rollouts, alpha) are kept. A case without a section gets
 /// defaultExpectations filled in.
 ExpectationsUpdate updateExpectations(const RegressionCase& c, const Observed& observed);
 
-/// The text of an `expect:` section in the canonical layout (docs/regression.md), ending with a newline.
-std::string renderExpectSection(const Expectations& e, const std::vector<std::string>& classNames);
+/// The text of an `expect:` section in the canonical layout (docs/regression.md), ending with a newline. An
+/// entry's `order` is written when the file wrote it (or defaultExpectations did).
+std::string renderExpectSection(const Expectations& e);
 
 /// `text` with its `expect:` section (from its line to the end) replaced by `section`, or with `section` appended
 /// when it has none. Throws InputError when the section is not the last top-level one.

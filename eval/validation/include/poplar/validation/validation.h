@@ -142,6 +142,7 @@ struct PolicyValidation {
 /// The validation of a family of policies.
 struct ValidationResult {
     std::vector<std::string> classNames;
+    planner::StochasticOrder order = planner::StochasticOrder::weak;  ///< whose objectives were checked
     std::vector<std::string> objectiveNames;
     ValidationOptions options;
     std::vector<PolicyValidation> policies;

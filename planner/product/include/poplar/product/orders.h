@@ -9,28 +9,14 @@
 /// Every up(c) is an up-set, and so is the complement of every down(c): strong dominance implies weak and
 /// weak-star dominance.
 
-#include <array>
 #include <cstddef>
-#include <string_view>
 #include <vector>
 
 #include "poplar/automata/pdfa.h"
-#include "poplar/base/errors.h"
 #include "poplar/product/product.h"
+#include "poplar/product/stochastic_order.h"
 
 namespace poplar::planner {
-
-enum class StochasticOrder { weak, weakStar, strong };
-
-/// The three orders, in the enum's order.
-inline constexpr std::array<StochasticOrder, 3> kStochasticOrders = {StochasticOrder::weak, StochasticOrder::weakStar,
-                                                                     StochasticOrder::strong};
-
-/// "weak", "weak-star" or "strong".
-const char* toString(StochasticOrder order);
-
-/// The order named `text` (as toString writes it); throws InputError at `where` naming the accepted names.
-StochasticOrder parseStochasticOrder(std::string_view text, const base::SourceLocation& where = {});
 
 /// The strong order has one objective per antichain of the preference order (up to 2^classes); more than this
 /// many is refused with a LimitError.
@@ -58,6 +44,18 @@ struct Dominance {
 /// Whether distribution `a` (over the PDFA's classes) dominates distribution `b` under `order`.
 Dominance dominance(const Pdfa& pdfa, StochasticOrder order, const std::vector<double>& a, const std::vector<double>& b,
                     double tol = 1e-9);
+
+/// How distribution a relates to distribution b under one order.
+enum class Comparison {
+    equal,         ///< each weakly dominates the other: the same value under every objective
+    better,        ///< a strictly dominates b
+    worse,         ///< b strictly dominates a
+    incomparable,  ///< neither weakly dominates the other
+};
+
+/// The relation of `a` to `b` under `order`, from dominance in both directions.
+Comparison compareDistributions(const Pdfa& pdfa, StochasticOrder order, const std::vector<double>& a,
+                                const std::vector<double>& b, double tol = 1e-9);
 
 /// The same comparison on two value vectors over the same objectives.
 Dominance compareValues(const std::vector<double>& a, const std::vector<double>& b, double tol);

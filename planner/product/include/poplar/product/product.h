@@ -11,6 +11,7 @@
 #include "poplar/automata/pdfa.h"
 #include "poplar/model/labeled_mdp.h"
 #include "poplar/model/sparse_model.h"
+#include "poplar/product/stochastic_order.h"
 
 namespace poplar::planner {
 
@@ -54,6 +55,7 @@ std::string productStateName(const Product& product, const LabeledMdp& mdp, cons
 /// Reachability objectives: objective i is "reach Z_i", Z_i the goal states whose class is in classes[i]. The
 /// stochastic orders' objectives are made in orders.h.
 struct Objectives {
+    StochasticOrder order = StochasticOrder::weak;  ///< the order whose objectives these are
     std::vector<std::string> names;
     std::vector<ClassMask> classes;  ///< Z_i as a class mask
 

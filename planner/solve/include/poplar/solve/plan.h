@@ -17,8 +17,9 @@
 namespace poplar::planner {
 
 struct PlanRequest {
-    std::vector<std::vector<double>> weights;  ///< explicit weight vectors (one per objective each)
-    std::size_t randomCount = 0;               ///< the paper's method: this many random weights
+    StochasticOrder order = StochasticOrder::weak;  ///< whose objectives the policies are planned for
+    std::vector<std::vector<double>> weights;       ///< explicit weight vectors (one per objective each)
+    std::size_t randomCount = 0;                    ///< the paper's method: this many random weights
     std::uint64_t seed = 1;
     bool front = false;                        ///< compute the exact convex front
     std::vector<std::vector<double>> targets;  ///< points on or below the front to realise (needs front)
@@ -47,7 +48,8 @@ struct Plan {
 /// Runs the request. `mdpSeconds` is the time the caller spent building the MDP (reported).
 Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& request, double mdpSeconds = 0);
 
-/// plan.json: model sizes, classes, objectives, policies (weights, value, outcomes, source), the front, timings.
+/// plan.json: model sizes, classes, the order and its objectives (name and classes), policies (weights, value,
+/// outcomes, source), the front, timings.
 nlohmann::json planToJson(const Plan& plan, const Pdfa& pdfa, const PlanRequest& request);
 
 /// The paper's check on random-weight policies: how many distinct value vectors, and how many ordered pairs

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "poplar/product/stochastic_order.h"
+
 namespace poplar::sim {
 
 /// A grid cell: x eastward from 0, y northward from 0; (0, 0) is the south-west corner.
@@ -54,6 +56,8 @@ struct Scenario {
     std::vector<double> rainStart;  ///< start[k]: chance rain starts after k dry steps
     std::vector<double> rainStop;   ///< stop[j]: chance rain stops after j rainy steps
     std::string preferences;        ///< PDFA file, resolved against the scenario's folder
+    /// The stochastic order the tools plan for unless told otherwise (`order:`; none means weak).
+    std::optional<planner::StochasticOrder> order;
     SimConfig sim;
 
     /// The simulator's actuation probability: sim.intended when set, else intended.
