@@ -3,6 +3,11 @@ add_test(NAME "cli: bad input" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_inpu
                                        ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: bad input" PROPERTIES LABELS cli TIMEOUT 1200)
 
+# `poplar compare` on a scenario solved by hand (compare.sh; docs/orders.md).
+add_test(NAME "cli: compare" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh $<TARGET_FILE:poplar>
+                                     ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: compare" PROPERTIES LABELS cli TIMEOUT 300)
+
 # The CLI's own parsing functions.
 poplar_test(cli SOURCES test_number_list.cpp ${PROJECT_SOURCE_DIR}/tools/poplar/number_list.cpp DEPS poplar::base)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools/poplar)

@@ -22,5 +22,6 @@ void registerSimulate(CLI::App& app, const GlobalOptions& global);
 void registerValidate(CLI::App& app, const GlobalOptions& global);
 void registerRender(CLI::App& app, const GlobalOptions& global);
 void registerRegress(CLI::App& app, const GlobalOptions& global);
+void registerCompare(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace poplar::cli

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
     cli::registerValidate(app, global);
     cli::registerRender(app, global);
     cli::registerRegress(app, global);
+    cli::registerCompare(app, global);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {  // the same on every rank: rank 0 prints it
