@@ -115,13 +115,13 @@ void selectFile(SelectedPolicy& sel, const LoadedModel& model, const std::string
     sel.componentWeights = {1.0};
 }
 
+}  // namespace
+
 nlohmann::json perName(const std::vector<std::string>& names, const std::vector<double>& values) {
     nlohmann::json j = nlohmann::json::object();
     for (std::size_t i = 0; i < values.size(); ++i) j[names[i]] = values[i];
     return j;
 }
-
-}  // namespace
 
 std::vector<PlannedPolicy> plannedPolicies(const planner::Plan& plan) {
     std::vector<PlannedPolicy> out;

@@ -53,9 +53,12 @@ struct SelectedPolicy {
     nlohmann::json toJson(const planner::Pdfa& pdfa) const;
 };
 
-/// One policy of a plan, named as plan numbers it.
+/// {names[i]: values[i]} as a JSON object.
+nlohmann::json perName(const std::vector<std::string>& names, const std::vector<double>& values);
+
+/// One policy of a plan, named as plan numbers it (or, for compare, one read from a policy file).
 struct PlannedPolicy {
-    std::string source;     ///< "weights", "random" or "vertex"
+    std::string source;     ///< "weights", "random" or "vertex" (compare: "file")
     std::size_t index = 0;  ///< 1-based within its source
     std::string name;       ///< e.g. "weights 1", "random 3", "vertex 7"
     std::vector<double> weights, outcomes, value;
