@@ -1,4 +1,5 @@
-# poplar::io: the file formats (PRISM, DRN, DOT, PDFA YAML, policy JSON/CSV), apart from the algorithms.
+# poplar::io: the file formats (PRISM, DRN, DOT, PDFA YAML, policy JSON/CSV, preference specifications), apart
+# from the algorithms.
 poplar_module(io
-    PUBLIC_DEPS poplar::solve
+    PUBLIC_DEPS poplar::solve poplar::prefs
     PRIVATE_DEPS poplar::base yaml-cpp nlohmann_json::nlohmann_json)

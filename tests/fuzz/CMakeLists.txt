@@ -7,7 +7,9 @@ set(POPLAR_FUZZ_TARGETS
     "guard,planner_inputs.h,feedGuard,poplar::io"
     "prism,planner_inputs.h,feedPrism,poplar::io"
     "policy,planner_inputs.h,feedPolicy,poplar::io"
-    "policy_csv,planner_inputs.h,feedPolicyCsv,poplar::io")
+    "policy_csv,planner_inputs.h,feedPolicyCsv,poplar::io"
+    "prefs_yaml,planner_inputs.h,feedPrefsYaml,poplar::io"
+    "prefltlf,planner_inputs.h,feedPrefltlf,poplar::io")
 
 add_custom_target(fuzz)
 foreach(entry IN LISTS POPLAR_FUZZ_TARGETS)

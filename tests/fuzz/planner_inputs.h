@@ -11,7 +11,10 @@
 #include "poplar/automata/guard.h"
 #include "poplar/io/pdfa_yaml.h"
 #include "poplar/io/policy_io.h"
+#include "poplar/io/prefltlf_format.h"
+#include "poplar/io/prefs_spec_yaml.h"
 #include "poplar/io/prism_io.h"
+#include "poplar/prefs/prefs_compiler.h"
 
 namespace poplar::fuzz {
 
@@ -72,5 +75,13 @@ inline void feedPolicyCsv(std::string_view input) {
     const planner::StateNameFn name = [](planner::StateId s) { return "s" + std::to_string(s); };
     planner::parsePolicyCsv(input, policyModel(), "<fuzz>", name);
 }
+
+/// A .prefs.yaml specification, read and compiled to a PDFA.
+inline void feedPrefsYaml(std::string_view input) {
+    planner::compilePrefs(planner::parsePrefSpecYaml(std::string(input), "<fuzz>"));
+}
+
+/// A .prefltlf specification, read and compiled to a PDFA (defaults: MaxAE, minimal, powerset).
+inline void feedPrefltlf(std::string_view input) { planner::compilePrefs(planner::parsePrefltlf(input, "<fuzz>")); }
 
 }  // namespace poplar::fuzz

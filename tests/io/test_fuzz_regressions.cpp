@@ -159,3 +159,9 @@ TEST_CASE("guards: nesting beyond the limit is refused; the deepest stack evalua
     CHECK(!g.eval(0b00));
     CHECK(g.eval(0b11));
 }
+
+TEST_CASE("saved .prefs.yaml and .prefltlf inputs are compiled or rejected with InputError", "[fuzz]") {
+    // A 3,000-step until chain, 40 propositions, 5,000 nested parentheses, a formula count beyond 64 bits.
+    CHECK(replayAll("prefs_yaml", fuzz::feedPrefsYaml) == 2);
+    CHECK(replayAll("prefltlf", fuzz::feedPrefltlf) == 2);
+}

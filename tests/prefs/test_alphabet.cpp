@@ -15,10 +15,10 @@ using namespace poplar::planner;
 
 TEST_CASE("alphabets list their labels in a fixed order") {
     const std::vector<std::string> props = {"tulip", "daisy", "orchid"};
-    CHECK(Alphabet().labels(props, {}) == std::vector<Label>{0, 1, 2, 3, 4, 5, 6, 7});
-    CHECK(Alphabet::singletons().labels(props, {}) == std::vector<Label>{0, 1, 2, 4});
+    CHECK(Alphabet().labels(props, {}) == std::vector<Symbol>{0, 1, 2, 3, 4, 5, 6, 7});
+    CHECK(Alphabet::singletons().labels(props, {}) == std::vector<Symbol>{0, 1, 2, 4});
     CHECK(Alphabet::explicitLabels({{"orchid"}, {}, {"daisy", "tulip"}}).labels(props, {}) ==
-          std::vector<Label>{4, 0, 3});
+          std::vector<Symbol>{4, 0, 3});
     CHECK_THROWS_WITH(Alphabet::explicitLabels({}).labels(props, SourceLocation{"f", 3, "alphabet"}),
                       "f:3: alphabet: the explicit alphabet has no labels");
     CHECK(Alphabet::fromName("singletons", {}).kind() == Alphabet::Kind::kSingletons);
@@ -33,7 +33,7 @@ TEST_CASE("labels and traces as text") {
     const std::vector<std::string> props = {"tulip", "daisy", "orchid"};
     CHECK(formatLabel(0, props) == "{}");
     CHECK(formatLabel(5, props) == "{tulip, orchid}");
-    const std::vector<Label> trace = {1, 0, 6};
+    const std::vector<Symbol> trace = {1, 0, 6};
     CHECK(formatTrace(trace, props) == "tulip;;daisy,orchid");
 }
 

@@ -15,16 +15,16 @@ using poplar::planner::Alphabet;
 using poplar::planner::Dfa;
 using poplar::planner::FormulaSource;
 using poplar::planner::FormulaStore;
-using poplar::planner::Label;
 using poplar::planner::ltlfToDfa;
 using poplar::planner::parseLtlf;
+using poplar::planner::Symbol;
 using poplar::planner::UnknownPropositions;
 using prefs_test::Ltl;
 using prefs_test::Trace;
 
 namespace {
 
-Dfa compile(const std::string& text, std::vector<std::string> props, const std::vector<Label>& labels) {
+Dfa compile(const std::string& text, std::vector<std::string> props, const std::vector<Symbol>& labels) {
     FormulaStore store;
     const auto f = parseLtlf(text, store, props, UnknownPropositions::kReject, FormulaSource{});
     return ltlfToDfa(store, f, labels, {});
@@ -32,7 +32,7 @@ Dfa compile(const std::string& text, std::vector<std::string> props, const std::
 
 bool accepts(const Dfa& dfa, const Trace& labelIndices) { return dfa.output[dfa.run(labelIndices)] == 1; }
 
-Trace asLabels(const Trace& labelIndices, const std::vector<Label>& labels) {
+Trace asLabels(const Trace& labelIndices, const std::vector<Symbol>& labels) {
     Trace w;
     for (auto k : labelIndices) w.push_back(labels[k]);
     return w;
@@ -65,7 +65,7 @@ void checkMinimal(const Dfa& dfa) {
 
 TEST_CASE("formula DFAs agree with the recursive evaluator on every trace up to length 6") {
     const std::vector<std::string> props = {"a", "b"};
-    const std::vector<Label> labels = Alphabet().labels(props, {});  // {}, {a}, {b}, {a, b}
+    const std::vector<Symbol> labels = Alphabet().labels(props, {});  // {}, {a}, {b}, {a, b}
     std::array<int, Ltl::kNumKinds> seen{};
     for (std::uint64_t seed = 0; seed < 400; ++seed) {
         CounterRng rng(seed, 14);
@@ -99,8 +99,8 @@ TEST_CASE("formula DFAs agree with the recursive evaluator on every trace up to 
 
 TEST_CASE("formula DFAs over the singleton alphabet of three propositions") {
     const std::vector<std::string> props = {"a", "b", "c"};
-    const std::vector<Label> labels = Alphabet::singletons().labels(props, {});
-    REQUIRE(labels == std::vector<Label>{0, 1, 2, 4});
+    const std::vector<Symbol> labels = Alphabet::singletons().labels(props, {});
+    REQUIRE(labels == std::vector<Symbol>{0, 1, 2, 4});
     for (std::uint64_t seed = 0; seed < 100; ++seed) {
         CounterRng rng(seed, 15);
         const auto formula = prefs_test::randomLtl(rng, 3, 3);
@@ -118,7 +118,7 @@ TEST_CASE("formula DFAs over the singleton alphabet of three propositions") {
 
 TEST_CASE("hand-counted minimal DFA sizes") {
     const std::vector<std::string> props = {"a", "b"};
-    const std::vector<Label> labels = Alphabet().labels(props, {});
+    const std::vector<Symbol> labels = Alphabet().labels(props, {});
     // F a: waiting, seen a. G a: fine so far, violated. a U b: waiting, done, failed.
     CHECK(compile("F a", props, labels).numStates() == 2);
     CHECK(compile("G a", props, labels).numStates() == 2);
@@ -139,7 +139,7 @@ TEST_CASE("hand-counted minimal DFA sizes") {
 
 TEST_CASE("X and WX differ only at the end of a trace (docs/preferences.md)") {
     const std::vector<std::string> props = {"a"};
-    const std::vector<Label> labels = Alphabet().labels(props, {});  // {} = 0, {a} = 1
+    const std::vector<Symbol> labels = Alphabet().labels(props, {});  // {} = 0, {a} = 1
     const Dfa x = compile("X a", props, labels), wx = compile("WX a", props, labels);
     const Dfa more = compile("X true", props, labels), last = compile("WX false", props, labels);
     // {a}: no next step.

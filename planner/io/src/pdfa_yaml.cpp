@@ -3,6 +3,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "alphabet_yaml.h"
 #include "poplar/base/errors.h"
 #include "poplar/base/text_file.h"
 #include "poplar/base/yaml_reader.h"
@@ -36,7 +37,9 @@ class PdfaReader {
         });
         if (root.IsNull())
             reader_.fail(root, "", std::string("the file is empty; expected a mapping with keys ") + kKeys);
-        const YamlMap top(reader_, root, "", {"propositions", "states", "initial", "transitions", "classes", "better"});
+        const YamlMap top(
+            reader_, root, "",
+            {"propositions", "alphabet", "states", "initial", "transitions", "classes", "better", "outcomes"});
         const YAML::Node propositions = top.required("propositions");
         const YAML::Node states = top.required("states");
         const YAML::Node initial = top.required("initial");
@@ -52,12 +55,15 @@ class PdfaReader {
         spec_.initial = lookup(stateIndex, initial, "initial", "state");
         readTransitions(transitions, stateIndex);
         if (top.has("better")) readBetter(top.get("better"), indexOf(spec_.classNames));
+        if (top.has("alphabet")) readAlphabetKey(top.get("alphabet"));
+        if (top.has("outcomes")) readOutcomes(top.get("outcomes"), indexOf(spec_.classNames));
         checkEnumerationSize(propositions);
         return Pdfa(std::move(spec_));
     }
 
   private:
-    static constexpr const char* kKeys = "propositions, states, initial, transitions, classes and optionally better";
+    static constexpr const char* kKeys =
+        "propositions, states, initial, transitions, classes and optionally better, alphabet and outcomes";
 
     [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& problem) const {
         reader_.fail(at, key, problem);
@@ -136,6 +142,34 @@ class PdfaReader {
             spec_.better.emplace_back(lookup(classes, pair[0], "better", "class"),
                                       lookup(classes, pair[1], "better", "class"));
             spec_.betterLines.push_back(YamlReader::lineOf(pair));
+        }
+    }
+
+    /// The labels traces are made of: the guards need to be deterministic and total on these only.
+    void readAlphabetKey(const YAML::Node& node) {
+        const Alphabet alphabet = readAlphabet(reader_, node, "alphabet");
+        spec_.alphabetLine = YamlReader::lineOf(node);
+        if (alphabet.kind() == Alphabet::Kind::kPowerset) return;  // every label: no list needed
+        spec_.alphabet = alphabet.labels(spec_.propositions, {spec_.source, spec_.alphabetLine, "alphabet"});
+    }
+
+    /// For each class named, the sets of formulas its traces satisfy (as `poplar prefs` writes them).
+    void readOutcomes(const YAML::Node& node, const NameIndex& classes) {
+        if (!node.IsMap()) fail(node, "outcomes", "expected a map from class names to lists of outcomes");
+        spec_.classOutcomes.assign(spec_.classNames.size(), {});
+        std::vector<int> seen(spec_.classNames.size(), 0);
+        for (auto it = node.begin(); it != node.end(); ++it) {
+            const std::uint32_t c = lookup(classes, it->first, "outcomes", "class");
+            const std::string key = "outcomes." + spec_.classNames[c];
+            if (seen[c] > 0) fail(it->first, key, "duplicate key (first on line " + std::to_string(seen[c]) + ")");
+            seen[c] = YamlReader::lineOf(it->first);
+            const YAML::Node list = it->second;
+            reader_.expectSequence(list, key, "a list of outcomes, each a list of formulas such as [[p1], [p1, p3]]");
+            for (const YAML::Node& outcome : list) {
+                reader_.expectSequence(outcome, key, "an outcome: a list of formulas such as [p1, p3]");
+                auto& names = spec_.classOutcomes[c].emplace_back();
+                for (const YAML::Node& name : outcome) names.push_back(scalar(name, key));
+            }
         }
     }
 

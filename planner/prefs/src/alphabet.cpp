@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "poplar/prefs/limits.h"
-
 namespace poplar::planner {
 
 Alphabet Alphabet::singletons() {
@@ -39,29 +37,29 @@ std::string Alphabet::name() const {
     return "explicit";
 }
 
-std::vector<Label> Alphabet::labels(const std::vector<std::string>& propositions,
-                                    const base::SourceLocation& where) const {
-    POPLAR_ASSERT(propositions.size() <= kMaxPrefPropositions, "proposition limit checked by the reader");
-    std::vector<Label> out;
+std::vector<Symbol> Alphabet::labels(const std::vector<std::string>& propositions,
+                                     const base::SourceLocation& where) const {
+    POPLAR_ASSERT(propositions.size() < 32, "labels are 32-bit sets");
+    std::vector<Symbol> out;
     if (kind_ == Kind::kPowerset) {
-        for (Label l = 0; l < (Label{1} << propositions.size()); ++l) out.push_back(l);
+        for (Symbol l = 0; l < (Symbol{1} << propositions.size()); ++l) out.push_back(l);
         return out;
     }
     if (kind_ == Kind::kSingletons) {
         out.push_back(0);
-        for (std::size_t i = 0; i < propositions.size(); ++i) out.push_back(Label{1} << i);
+        for (std::size_t i = 0; i < propositions.size(); ++i) out.push_back(Symbol{1} << i);
         return out;
     }
     if (explicit_.empty()) throw base::InputError(where, "the explicit alphabet has no labels");
     for (std::size_t k = 0; k < explicit_.size(); ++k) {
         base::SourceLocation at = where;
         if (k < lines_.size() && lines_[k] > 0) at.line = lines_[k];
-        Label label = 0;
+        Symbol label = 0;
         for (const std::string& name : explicit_[k]) {
             const auto it = std::find(propositions.begin(), propositions.end(), name);
             if (it == propositions.end())
                 throw base::InputError(at, "label " + std::to_string(k + 1) + ": unknown proposition '" + name + "'");
-            label |= Label{1} << (it - propositions.begin());
+            label |= Symbol{1} << (it - propositions.begin());
         }
         if (std::find(out.begin(), out.end(), label) != out.end())
             throw base::InputError(
@@ -71,7 +69,7 @@ std::vector<Label> Alphabet::labels(const std::vector<std::string>& propositions
     return out;
 }
 
-std::string formatLabel(Label label, const std::vector<std::string>& propositions) {
+std::string formatLabel(Symbol label, const std::vector<std::string>& propositions) {
     std::string out;
     for (std::size_t i = 0; i < propositions.size(); ++i) {
         if (((label >> i) & 1u) == 0) continue;
@@ -81,7 +79,7 @@ std::string formatLabel(Label label, const std::vector<std::string>& proposition
     return "{" + out + "}";
 }
 
-std::string formatTrace(std::span<const Label> trace, const std::vector<std::string>& propositions) {
+std::string formatTrace(std::span<const Symbol> trace, const std::vector<std::string>& propositions) {
     std::string out;
     for (std::size_t k = 0; k < trace.size(); ++k) {
         if (k > 0) out += ';';

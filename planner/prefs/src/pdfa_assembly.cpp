@@ -6,7 +6,7 @@
 
 namespace poplar::planner {
 
-PdfaSpec assemblePdfa(const Dfa& dfa, std::span<const Label> labels, const std::vector<std::string>& propositions,
+PdfaSpec assemblePdfa(const Dfa& dfa, std::span<const Symbol> labels, const std::vector<std::string>& propositions,
                       std::vector<std::string> classNames, std::vector<std::pair<std::uint32_t, std::uint32_t>> better,
                       const std::string& source) {
     PdfaSpec spec;

@@ -21,4 +21,19 @@ Completeness parseCompleteness(std::string_view name, const base::SourceLocation
                            "unknown completeness '" + std::string(name) + "'; expected none, incomparable or minimal");
 }
 
+void applyOptions(PrefSpec& spec, const PrefOptions& options) {
+    if (options.semantics) {
+        spec.semantics = *options.semantics;
+        spec.semanticsLine = 0;
+    }
+    if (options.complete) {
+        spec.complete = *options.complete;
+        spec.completeLine = 0;
+    }
+    if (options.alphabet) {
+        spec.alphabet = *options.alphabet;
+        spec.alphabetLine = 0;
+    }
+}
+
 }  // namespace poplar::planner

@@ -115,7 +115,7 @@ CompiledPrefs compilePrefs(const PrefSpec& spec) {
             parseLtlf(f.text, store, propositions,
                       spec.propositionsFromFormulas ? UnknownPropositions::kAdd : UnknownPropositions::kReject,
                       FormulaSource{base::SourceLocation{spec.source, f.line, f.key}, f.column}));
-    const std::vector<Label> labels =
+    const std::vector<Symbol> labels =
         spec.alphabet.labels(propositions, base::SourceLocation{spec.source, spec.alphabetLine, "alphabet"});
     std::vector<CompiledFormula> formulas;
     std::vector<std::string> notes;
@@ -170,10 +170,10 @@ CompiledPrefs compilePrefs(const PrefSpec& spec) {
     // Completeness: a non-empty word whose state satisfies no formula.
     const std::vector<std::uint32_t> uncovered = product.wordSatisfyingNone();
     if (!uncovered.empty()) {
-        std::vector<Label> trace;
+        std::vector<Symbol> trace;
         for (std::uint32_t k : uncovered) trace.push_back(labels[k]);
         std::string shown;
-        for (Label l : trace) shown += (shown.empty() ? "" : " ") + formatLabel(l, propositions);
+        for (Symbol l : trace) shown += (shown.empty() ? "" : " ") + formatLabel(l, propositions);
         std::string disjunction;
         for (std::uint32_t i : formulaOf) disjunction += (disjunction.empty() ? "" : " | ") + formulas[i].name;
         const std::string completion = "!(" + disjunction + ")";

@@ -33,7 +33,7 @@ class Progression {
         return store_.disj(terms);
     }
 
-    Remainder step(FormulaId f, Label label) {
+    Remainder step(FormulaId f, Symbol label) {
         const std::uint64_t key = (std::uint64_t{f} << 32) | label;
         if (auto it = memo_.find(key); it != memo_.end()) return it->second;
         const Remainder r = compute(f, label);
@@ -143,7 +143,7 @@ class Progression {
         return {ops.begin(), ops.end()};
     }
 
-    Remainder compute(FormulaId f, Label label) {
+    Remainder compute(FormulaId f, Symbol label) {
         switch (store_.op(f)) {
             case LtlfOp::kFalse:
                 return {false, FormulaStore::kFalse};
@@ -192,7 +192,7 @@ class Progression {
 
 }  // namespace
 
-Dfa ltlfToDfa(FormulaStore& store, FormulaId f, std::span<const Label> labels, const base::SourceLocation& where) {
+Dfa ltlfToDfa(FormulaStore& store, FormulaId f, std::span<const Symbol> labels, const base::SourceLocation& where) {
     Progression progression(store, where);
     Dfa dfa;
     dfa.numLabels = static_cast<std::uint32_t>(labels.size());
@@ -214,7 +214,7 @@ Dfa ltlfToDfa(FormulaStore& store, FormulaId f, std::span<const Label> labels, c
     for (std::size_t i = 0; i < states.size(); ++i) {
         const auto formula = static_cast<FormulaId>(states[i] >> 1);
         dfa.output.push_back(static_cast<std::uint32_t>(states[i] & 1u));
-        for (Label label : labels) {
+        for (Symbol label : labels) {
             const Remainder r = progression.step(formula, label);
             dfa.next.push_back(stateOf(r.end, progression.normalize(r.next)));
         }

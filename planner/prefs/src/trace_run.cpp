@@ -4,7 +4,7 @@
 
 namespace poplar::planner {
 
-TraceVerdict runTrace(const CompiledPrefs& compiled, std::span<const Label> trace, const base::SourceLocation& where) {
+TraceVerdict runTrace(const CompiledPrefs& compiled, std::span<const Symbol> trace, const base::SourceLocation& where) {
     POPLAR_ASSERT(!trace.empty(), "traces are non-empty");
     std::vector<std::uint32_t> word;  // label indices into the alphabet
     for (std::size_t k = 0; k < trace.size(); ++k) {
@@ -20,7 +20,7 @@ TraceVerdict runTrace(const CompiledPrefs& compiled, std::span<const Label> trac
         if (dfa.output[dfa.run(word)] != 0) verdict.formulas.push_back(f);
     }
     std::uint32_t q = compiled.pdfa.initial();
-    for (Label l : trace) q = compiled.pdfa.next(q, l);
+    for (Symbol l : trace) q = compiled.pdfa.next(q, l);
     verdict.pdfaClass = compiled.pdfa.classOf(q);
     return verdict;
 }

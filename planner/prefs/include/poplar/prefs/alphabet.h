@@ -14,8 +14,9 @@
 
 namespace poplar::planner {
 
-/// A label as a bitset over the specification's propositions (bit i = proposition i holds).
-using Label = std::uint32_t;
+/// A label as a bitset over the specification's propositions (bit i = proposition i holds): a symbol of the PDFA
+/// (poplar/automata/pdfa.h), not an MDP Label, whose bits follow the MDP's propositions.
+using Symbol = std::uint32_t;
 
 /// Which labels traces are made of.
 class Alphabet {
@@ -43,7 +44,7 @@ class Alphabet {
     /// and then one label per proposition in order, an explicit list in its order. An explicit label naming an
     /// unknown proposition, a repeated label or an empty list is an InputError at `where` (with the label's line
     /// when known).
-    std::vector<Label> labels(const std::vector<std::string>& propositions, const base::SourceLocation& where) const;
+    std::vector<Symbol> labels(const std::vector<std::string>& propositions, const base::SourceLocation& where) const;
 
   private:
     Kind kind_ = Kind::kPowerset;
@@ -52,10 +53,10 @@ class Alphabet {
 };
 
 /// A label as a set, "{tulip, daisy}" ("{}" for the empty label).
-std::string formatLabel(Label label, const std::vector<std::string>& propositions);
+std::string formatLabel(Symbol label, const std::vector<std::string>& propositions);
 
 /// A trace in the syntax of `poplar prefs --trace`: the labels separated by ';', each label its propositions
 /// separated by ',' (the empty label is empty text), e.g. "tulip;;daisy,orchid".
-std::string formatTrace(std::span<const Label> trace, const std::vector<std::string>& propositions);
+std::string formatTrace(std::span<const Symbol> trace, const std::vector<std::string>& propositions);
 
 }  // namespace poplar::planner

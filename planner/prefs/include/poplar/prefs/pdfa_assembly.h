@@ -18,7 +18,7 @@ namespace poplar::planner {
 /// in the DFA's order, for each state one transition per successor (in successor order) guarded by coverGuard,
 /// the alphabet unless it is the whole powerset (labels outside it are the guards' don't-cares), the classes with
 /// their states, and `better`.
-PdfaSpec assemblePdfa(const Dfa& dfa, std::span<const Label> labels, const std::vector<std::string>& propositions,
+PdfaSpec assemblePdfa(const Dfa& dfa, std::span<const Symbol> labels, const std::vector<std::string>& propositions,
                       std::vector<std::string> classNames, std::vector<std::pair<std::uint32_t, std::uint32_t>> better,
                       const std::string& source);
 

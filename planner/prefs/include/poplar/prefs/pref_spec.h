@@ -4,6 +4,7 @@
 /// relating them, and the semantics, completeness and alphabet options. compilePrefs turns it into a PDFA.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,5 +52,15 @@ struct PrefSpec {
     int completeLine = 0;
     int alphabetLine = 0;
 };
+
+/// Options given on the command line; each one set replaces the specification's.
+struct PrefOptions {
+    std::optional<Semantics> semantics;
+    std::optional<Completeness> complete;
+    std::optional<Alphabet> alphabet;
+};
+
+/// Applies the options that are set (their source lines become unknown).
+void applyOptions(PrefSpec& spec, const PrefOptions& options);
 
 }  // namespace poplar::planner

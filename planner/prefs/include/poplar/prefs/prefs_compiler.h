@@ -39,7 +39,7 @@ struct PrefsTimings {
 struct CompiledPrefs {
     Pdfa pdfa;  ///< its spec's classOutcomes list each class's outcomes (merged formulas left out)
     std::vector<std::string> propositions;
-    std::vector<Label> labels;              ///< the alphabet
+    std::vector<Symbol> labels;             ///< the alphabet
     std::vector<CompiledFormula> formulas;  ///< the specification's, then the completion formula if added
     std::vector<std::string> notes;         ///< merged formulas, the completion formula
     std::size_t productStates = 0;          ///< reachable product states before minimisation

@@ -24,6 +24,6 @@ namespace poplar::planner {
 /// The minimal DFA of `f` over `labels` (output 1 = the trace read so far satisfies f). More than
 /// kMaxFormulaDfaStates progression states, or a state of more than kMaxStateDisjuncts disjuncts, is a LimitError
 /// at `where`.
-Dfa ltlfToDfa(FormulaStore& store, FormulaId f, std::span<const Label> labels, const base::SourceLocation& where);
+Dfa ltlfToDfa(FormulaStore& store, FormulaId f, std::span<const Symbol> labels, const base::SourceLocation& where);
 
 }  // namespace poplar::planner

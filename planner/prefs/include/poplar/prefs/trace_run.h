@@ -18,6 +18,6 @@ struct TraceVerdict {
 
 /// Runs the non-empty `trace` (labels over compiled.propositions) through every formula's DFA and through the
 /// PDFA. A label outside the alphabet is an InputError at `where` naming it and its position.
-TraceVerdict runTrace(const CompiledPrefs& compiled, std::span<const Label> trace, const base::SourceLocation& where);
+TraceVerdict runTrace(const CompiledPrefs& compiled, std::span<const Symbol> trace, const base::SourceLocation& where);
 
 }  // namespace poplar::planner

@@ -1,4 +1,4 @@
-#include "poplar/prefs/prefltlf_format.h"
+#include "poplar/io/prefltlf_format.h"
 
 #include <algorithm>
 #include <charconv>

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "poplar/base/errors.h"
-#include "poplar/prefs/prefltlf_format.h"
+#include "poplar/io/prefltlf_format.h"
 #include "poplar/prefs/prefs_compiler.h"
 
 using Catch::Contains;
