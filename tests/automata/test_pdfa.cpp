@@ -374,7 +374,7 @@ TEST_CASE("PDFA file errors name the file, the line and the problem", "[pdfa]") 
     SECTION("not a map") { CHECK_THAT(fileError(dir, "- a\n- b\n", 1), Contains("expected a map")); }
     SECTION("unknown key") {
         CHECK_THAT(fileError(dir, edited({}, {"colour: red"}), 19),
-                   Contains("colour: unknown key (expected one of: propositions, states"));
+                   Contains("colour: unknown key (expected one of: propositions, alphabet, states"));
     }
     SECTION("duplicate key") {
         CHECK_THAT(fileError(dir, edited({}, {"initial: q1"}), 19),
