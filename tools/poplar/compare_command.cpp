@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -61,13 +60,13 @@ std::vector<PlannedPolicy> chosen(const planner::Plan& plan, const std::vector<s
 std::vector<PlannedPolicy> fromFiles(const std::vector<std::string>& files, const planner::Plan& plan,
                                      const LoadedModel& model, std::vector<planner::Policy>& kept) {
     std::vector<PlannedPolicy> out;
-    kept.reserve(files.size());  // `out` points into it
+    kept.reserve(kept.size() + files.size());  // `out` points into it
     for (std::size_t k = 0; k < files.size(); ++k) {
         PolicyFromFile loaded = loadPolicyFile(files[k], plan.product, plan.objectives, model);
         kept.push_back(std::move(loaded.policy));
         out.push_back({"file",
                        k + 1,
-                       "file " + std::filesystem::path(files[k]).filename().string(),
+                       policyFileLabel(files[k]),
                        {},
                        loaded.prediction.outcomes,
                        loaded.prediction.value,

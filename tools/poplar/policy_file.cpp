@@ -18,6 +18,8 @@ void checkPolicyFileName(const std::filesystem::path& file) {
             "expected a policy file written by plan --write-policies (.json or .csv), not '" + extension + "'");
 }
 
+std::string policyFileLabel(const std::filesystem::path& file) { return "file " + file.filename().string(); }
+
 PolicyFromFile loadPolicyFile(const std::filesystem::path& file, const planner::Product& product,
                               const planner::Objectives& objectives, const LoadedModel& model) {
     checkPolicyFileName(file);

@@ -19,6 +19,9 @@ planner::StateNameFn productStateNames(const planner::Product& product, const Lo
 /// work.
 void checkPolicyFileName(const std::filesystem::path& file);
 
+/// The name commands give a policy read from `file`: "file policy-weights-1.json".
+std::string policyFileLabel(const std::filesystem::path& file);
+
 /// A policy read from a file, with the planner's exact prediction for it.
 struct PolicyFromFile {
     planner::Policy policy;

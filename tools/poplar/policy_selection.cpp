@@ -107,7 +107,7 @@ void selectIndexed(SelectedPolicy& sel, std::size_t requested) {
 void selectFile(SelectedPolicy& sel, const LoadedModel& model, const std::string& file) {
     PolicyFromFile loaded = loadPolicyFile(file, sel.plan.product, sel.plan.objectives, model);
     sel.source = "file";
-    sel.name = "file " + std::filesystem::path(file).filename().string();
+    sel.name = policyFileLabel(file);
     sel.path = file;
     sel.outcomes = loaded.prediction.outcomes;
     sel.value = loaded.prediction.value;
