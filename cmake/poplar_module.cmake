@@ -1,6 +1,7 @@
 # poplar_module(NAME [SOURCES...] [PUBLIC_DEPS targets...] [PRIVATE_DEPS targets...]): the library poplar::NAME of
 # the calling folder: its sources (by default every src/*.cpp), its public headers in include/poplar/NAME/. List as
-# PUBLIC_DEPS exactly the targets that the public headers need, everything else as PRIVATE_DEPS.
+# PUBLIC_DEPS exactly the targets that the public headers need, everything else as PRIVATE_DEPS. The layering test
+# (tests/layering) checks both lists against the #include lines of the folder.
 function(poplar_module name)
     cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
     if(NOT ARG_SOURCES)
@@ -14,6 +15,10 @@ function(poplar_module name)
     add_library(poplar::${name} ALIAS poplar_${name})
     target_include_directories(poplar_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
     target_link_libraries(poplar_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+    set_property(GLOBAL APPEND PROPERTY POPLAR_MODULES ${name})
+    set_property(GLOBAL PROPERTY POPLAR_MODULE_${name}_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    set_property(GLOBAL PROPERTY POPLAR_MODULE_${name}_PUBLIC ${ARG_PUBLIC_DEPS})
+    set_property(GLOBAL PROPERTY POPLAR_MODULE_${name}_PRIVATE ${ARG_PRIVATE_DEPS})
 endfunction()
 
 # poplar_test(NAME [SOURCES...] DEPS targets...): the Catch2 executable test_NAME of tests/NAME/ (by default every

@@ -16,6 +16,7 @@ add_subdirectory(regression)
 add_subdirectory(plot)
 add_subdirectory(mpi)
 add_subdirectory(cli)
+add_subdirectory(layering)  # last: it lists every target defined before it
 
 # The scenario regression suite (docs/regression.md): every scenario of scenarios/ against its `expect:` section,
 # with JUnit XML and JSON in the build folder for CI dashboards. About 20 s on 2 idle cores; the timeout is generous

@@ -2,5 +2,5 @@
 # Box2D is private to this target.
 find_package(box2d REQUIRED)
 poplar_module(garden
-    PUBLIC_DEPS poplar::rollout poplar::base
+    PUBLIC_DEPS poplar::model poplar::automata poplar::product poplar::rollout poplar::base
     PRIVATE_DEPS box2d::box2d yaml-cpp)

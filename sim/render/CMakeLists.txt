@@ -3,4 +3,4 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
 poplar_module(render
     PUBLIC_DEPS poplar::draw poplar::garden
-    PRIVATE_DEPS poplar::base opencv_imgproc opencv_videoio)
+    PRIVATE_DEPS poplar::base opencv_core opencv_imgproc opencv_videoio)

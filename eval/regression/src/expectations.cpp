@@ -1,5 +1,7 @@
 #include "poplar/regression/expectations.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>

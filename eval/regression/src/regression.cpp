@@ -1,5 +1,7 @@
 #include "poplar/regression/regression.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>

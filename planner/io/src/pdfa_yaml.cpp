@@ -1,5 +1,7 @@
 #include "poplar/io/pdfa_yaml.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <string_view>
 #include <unordered_map>
 

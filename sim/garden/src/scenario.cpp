@@ -1,5 +1,7 @@
 #include "poplar/garden/scenario.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cctype>
 #include <climits>
