@@ -1,1 +1,2 @@
-poplar_test(garden DEPS poplar::garden poplar::io)
+# Physics rollouts through the rollout engine, and their agreement with the garden MDP (a G-test: poplar::stats).
+poplar_test(garden DEPS poplar::garden poplar::io poplar::stats)

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "../garden/planned_garden.h"
+#include "planned_garden.h"
 #include "poplar/garden/garden_trace.h"
 #include "poplar/garden/physics_executor.h"
 #include "poplar/rollout/rollout.h"
