@@ -1,6 +1,6 @@
 #pragma once
 // How one fuzz input is fed to each planner parser. Shared by the libFuzzer targets (tests/fuzz/fuzz_*.cpp) and by
-// the regression test that replays tests/fuzz/regressions/<target>/ (tests/planner/test_fuzz_regressions.cpp), so
+// the regression test that replays tests/fuzz/regressions/<target>/ (tests/io/test_fuzz_regressions.cpp), so
 // that a saved crash input is replayed exactly as the fuzzer ran it. Each function lets InputError escape: that is
 // the expected outcome for bad input; anything else (another exception, a crash, a sanitizer report) is a bug.
 

@@ -1,6 +1,6 @@
 #pragma once
 // How one fuzz input is fed to the scenario parser; shared by tests/fuzz/fuzz_scenario.cpp and the regression test
-// tests/sim/test_fuzz_regressions.cpp (see planner_inputs.h for the contract: only InputError may escape).
+// tests/garden/test_fuzz_regressions.cpp (see planner_inputs.h for the contract: only InputError may escape).
 
 #include <string>
 #include <string_view>

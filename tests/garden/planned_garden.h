@@ -1,7 +1,7 @@
 #pragma once
 // A garden scenario with the planner's objects built from it (abstract MDP, PDFA, product, objectives) and its
-// equal-weight policy: the common setup of the rollout tests (tests/sim) and the physics-semantics test
-// (tests/eval). Executors keep references into it, so it is neither copied nor moved.
+// equal-weight policy: the common setup of the rollout tests (tests/rollout, tests/garden) and the
+// physics-semantics test (tests/garden). Executors keep references into it, so it is neither copied nor moved.
 
 #include <string>
 #include <vector>
