@@ -48,4 +48,9 @@ LoadedModel loadModel(const ModelOptions& o, const EarlyCheck& check) {
     return m;
 }
 
+std::unique_ptr<sim::EngineFactory> engineFactory(const LoadedModel& model, const sim::ExecutorOptions& physics) {
+    if (model.garden) return std::make_unique<sim::GardenEngines>(*model.scenario, *model.garden, physics);
+    return std::make_unique<sim::EngineFactory>();
+}
+
 }  // namespace poplar::cli

@@ -8,9 +8,11 @@
 #include <string>
 
 #include "poplar/automata/pdfa.h"
+#include "poplar/garden/garden_engines.h"
 #include "poplar/garden/garden_mdp.h"
 #include "poplar/garden/scenario.h"
 #include "poplar/model/labeled_mdp.h"
+#include "poplar/rollout/engine_factory.h"
 
 namespace poplar::cli {
 
@@ -42,5 +44,9 @@ using EarlyCheck = std::function<void(const LoadedModel&)>;
 /// Loads per the options: reads the scenario and the PDFA, runs `check` on them, then builds the garden MDP or
 /// imports the PRISM files. Throws InputError for a missing or conflicting source.
 LoadedModel loadModel(const ModelOptions& options, const EarlyCheck& check = {});
+
+/// The model's rollout engines, made by name: for a scenario the garden's ("physics", with `physics` options, and
+/// "model"), for PRISM files "model" only. The factory refers to the model, which must outlive it.
+std::unique_ptr<sim::EngineFactory> engineFactory(const LoadedModel& model, const sim::ExecutorOptions& physics = {});
 
 }  // namespace poplar::cli

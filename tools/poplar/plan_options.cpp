@@ -1,10 +1,8 @@
 #include "plan_options.h"
 
-#include <algorithm>
-#include <thread>
-
 #include "number_list.h"
 #include "poplar/product/orders.h"
+#include "poplar/rollout/threads.h"
 
 namespace poplar::cli {
 
@@ -43,7 +41,7 @@ planner::PlanRequest makeRequest(const PlanOptions& o, const LoadedModel& model)
     r.front = o.front;
     r.frontOptions.epsilon = o.epsilon;
     r.productOptions.maxStates = o.maxStates;
-    r.solverOptions.threads = std::max(1u, std::thread::hardware_concurrency());
+    r.solverOptions.threads = static_cast<std::size_t>(sim::defaultThreads());
     return r;
 }
 

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include "command.h"
 #include "exit_codes.h"
@@ -17,6 +16,7 @@
 #include "poplar/regression/regression.h"
 #include "poplar/regression/regression_report.h"
 #include "poplar/regression/regression_update.h"
+#include "poplar/rollout/threads.h"
 
 namespace poplar::cli {
 
@@ -66,7 +66,7 @@ void run(const RegressOptions& o) {
         for (const eval::RegressionCase& c : cases) probeWritableFolder(std::filesystem::path(c.file).parent_path());
 
     eval::RegressionOptions ro;
-    ro.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    ro.threads = sim::threadsOrDefault(o.threads);
     std::vector<eval::ScenarioReport> reports;
     for (const eval::RegressionCase& c : cases) {
         const eval::Observed observed = eval::observe(c, ro);

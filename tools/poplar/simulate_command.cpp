@@ -9,7 +9,6 @@
 #include <memory>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "command.h"
 #include "distributed.h"
@@ -18,9 +17,8 @@
 #include "policy_selection.h"
 #include "poplar/base/atomic_file.h"
 #include "poplar/base/errors.h"
-#include "poplar/garden/physics_executor.h"
-#include "poplar/rollout/model_sampler.h"
 #include "poplar/rollout/rollout.h"
+#include "poplar/rollout/threads.h"
 #include "progress_bar.h"
 
 namespace poplar::cli {
@@ -130,14 +128,10 @@ void run(const SimulateOptions& o, const GlobalOptions& global) {
                     plan.product.model.numTransitions(), selected->name.c_str());
 
     const sim::RolloutPolicy policy = selected->rolloutPolicy();
-    std::unique_ptr<sim::RolloutEngine> engine;
-    if (o.engine == "physics")
-        engine = std::make_unique<sim::PhysicsExecutor>(*model.scenario, *model.garden, plan.product, *model.pdfa,
-                                                        policy, sim::ExecutorOptions{.slots = o.slots, .flight = {}});
-    else
-        engine = std::make_unique<sim::ModelSampler>(plan.product, policy);
+    const std::unique_ptr<sim::EngineFactory> engines = engineFactory(model, {.slots = o.slots, .flight = {}});
+    const std::unique_ptr<sim::RolloutEngine> engine = engines->makeEngine(o.engine, plan.product, *model.pdfa, policy);
 
-    const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = sim::threadsOrDefault(o.threads);
     const std::uint64_t seed = o.rolloutSeed.value_or(o.selection.plan.seed);
     sim::RolloutOptions ro;
     ro.seed = seed;

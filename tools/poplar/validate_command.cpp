@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include "command.h"
 #include "distributed.h"
@@ -18,9 +17,8 @@
 #include "policy_selection.h"
 #include "poplar/base/errors.h"
 #include "poplar/draw/image.h"
-#include "poplar/garden/physics_executor.h"
 #include "poplar/plot/bar_chart.h"
-#include "poplar/rollout/model_sampler.h"
+#include "poplar/rollout/threads.h"
 #include "poplar/stats/acceptance_band.h"
 #include "poplar/stats/sample_size.h"
 #include "poplar/validation/report.h"
@@ -157,7 +155,7 @@ void run(const ValidateOptions& o, const GlobalOptions& global) {
         select(selection, model, o.selection, bar.callback());
     }
     const planner::Plan& plan = selection.plan();
-    const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = sim::threadsOrDefault(o.threads);
     const std::uint64_t seed = o.rolloutSeed.value_or(o.selection.plan.seed);
     if (job.isRoot())
         std::printf("product: %u states, %zu transitions; %zu polic%s x %llu %s rollouts (seed %llu, %d threads)\n",
@@ -172,14 +170,11 @@ void run(const ValidateOptions& o, const GlobalOptions& global) {
         ProgressBar bar("rollouts", global.quiet);
         const RolloutRange share = job.share(rollouts);  // this rank's rollouts of each policy
         const std::size_t total = selection.candidates.size() * share.count;
+        const std::unique_ptr<sim::EngineFactory> engines = engineFactory(model);
         for (const Candidate& c : selection.candidates) {
             const sim::RolloutPolicy policy(plan.product, c.components, c.componentWeights);
-            std::unique_ptr<sim::RolloutEngine> engine;
-            if (o.engine == "physics")
-                engine = std::make_unique<sim::PhysicsExecutor>(*model.scenario, *model.garden, plan.product,
-                                                                *model.pdfa, policy);
-            else
-                engine = std::make_unique<sim::ModelSampler>(plan.product, policy);
+            const std::unique_ptr<sim::RolloutEngine> engine =
+                engines->makeEngine(o.engine, plan.product, *model.pdfa, policy);
             sim::RolloutOptions ro;
             ro.seed = seed;
             ro.first = share.first;
