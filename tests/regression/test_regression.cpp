@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "poplar/base/errors.h"
+#include "poplar/garden/garden.h"
 #include "poplar/garden/scenario.h"
 #include "poplar/io/pdfa_yaml.h"
 #include "poplar/regression/expectations.h"
@@ -26,6 +27,13 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string repositoryPath(const std::string& relative) { return std::string(POPLAR_SOURCE_DIR) + "/" + relative; }
+
+/// The shipped scenarios are gardens.
+const sim::WorldFormat kGardenFormat = sim::gardenFormat();
+
+const sim::Scenario& scenarioOf(const RegressionCase& c) {
+    return dynamic_cast<const sim::Garden&>(*c.world).scenario();
+}
 
 std::string readFile(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -66,7 +74,7 @@ class ScratchFolder {
 };
 
 ScenarioReport runFile(const std::string& file) {
-    const RegressionCase c = loadRegressionCase(file);
+    const RegressionCase c = loadRegressionCase(file, kGardenFormat);
     return compare(c, observe(c, {2}));
 }
 
@@ -242,10 +250,10 @@ TEST_CASE("Regression: the shipped expectations agree with an independent expect
     // Every scenario file of scenarios/, every listed policy with positive weights: the optimal weighted value
     // (sum_i w_i V_i from the file), the class distribution, and V as the sums of that distribution over the
     // objectives of the entry's order.
-    const std::vector<std::string> files = regressionFiles({repositoryPath("scenarios")});
+    const std::vector<std::string> files = regressionFiles({repositoryPath("scenarios")}, kGardenFormat);
     std::size_t checked = 0;
     for (const std::string& file : files) {
-        const RegressionCase c = loadRegressionCase(file);
+        const RegressionCase c = loadRegressionCase(file, kGardenFormat);
         REQUIRE(c.hasSection);
         REQUIRE(c.pdfa.classNames() == std::vector<std::string>{"p1", "p2", "p3", "p4"});
         for (const PolicyExpectation& p : c.expectations.policies) {
@@ -253,7 +261,7 @@ TEST_CASE("Regression: the shipped expectations agree with an independent expect
             if (std::any_of(w.begin(), w.end(), [](double x) { return x == 0; })) continue;  // tie pass: not here
             INFO(file << ", weights line " << p.line);
             const ObjectiveSets sets = objectiveSets(p.order.order);
-            const GardenExpectimax::Result r = GardenExpectimax(c.scenario, w, sets).solveFromStart();
+            const GardenExpectimax::Result r = GardenExpectimax(scenarioOf(c), w, sets).solveFromStart();
             REQUIRE(p.outcomes);
             REQUIRE(p.value);
             REQUIRE(p.value->entries.size() == sets.size());
@@ -276,21 +284,23 @@ TEST_CASE("Regression: the shipped expectations agree with an independent expect
 
 TEST_CASE("Regression: the folder scenarios/ holds the required scenarios and skips the PDFA", "[regression]") {
     std::vector<std::string> names;
-    for (const std::string& file : regressionFiles({repositoryPath("scenarios")}))
+    for (const std::string& file : regressionFiles({repositoryPath("scenarios")}, kGardenFormat))
         names.push_back(fs::path(file).filename().string());
     CHECK(names == std::vector<std::string>{"garden-bird-flower.yaml", "garden-large.yaml", "garden-mismatch.yaml",
                                             "garden-stochastic.yaml", "garden-tiny.yaml", "garden-windy.yaml",
                                             "garden.yaml"});
     // The windy garden is expected to fail validation in the physics garden (and to pass on the model engine).
-    const RegressionCase windy = loadRegressionCase(repositoryPath("scenarios/garden-windy.yaml"));
+    const RegressionCase windy = loadRegressionCase(repositoryPath("scenarios/garden-windy.yaml"), kGardenFormat);
     bool physicsFails = false;
     for (const ValidationExpectation& v : windy.expectations.validations)
         physicsFails |= v.engine == "physics" && v.verdict == Verdict::Fail;
     CHECK(physicsFails);
 
-    CHECK_THROWS_WITH(regressionFiles({"/no/such/folder"}), Catch::Contains("/no/such/folder: no such file or folder"));
+    CHECK_THROWS_WITH(regressionFiles({"/no/such/folder"}, kGardenFormat),
+                      Catch::Contains("/no/such/folder: no such file or folder"));
     ScratchFolder empty;  // holds only the PDFA
-    CHECK_THROWS_WITH(regressionFiles({empty.dir().string()}), Catch::Contains("no scenario files in this folder"));
+    CHECK_THROWS_WITH(regressionFiles({empty.dir().string()}, kGardenFormat),
+                      Catch::Contains("no scenario files in this folder"));
 }
 
 TEST_CASE("Regression: the tiny garden's hand-solved expectations hold", "[regression]") {
@@ -379,7 +389,7 @@ TEST_CASE("Regression: --update rewrites only the expect section, and the rewrit
     const std::size_t expectAt = moved.find("\nexpect:\n") + 1;
     const std::string file = scratch.write("garden-tiny.yaml", moved);
 
-    const RegressionCase c = loadRegressionCase(file);
+    const RegressionCase c = loadRegressionCase(file, kGardenFormat);
     const ExpectationsUpdate u = updateExpectations(c, observe(c));
     std::vector<std::string> changed;
     for (const ExpectationChange& ch : u.changes) changed.push_back(ch.key + ": " + ch.before + " -> " + ch.after);
@@ -397,14 +407,14 @@ TEST_CASE("Regression: --update rewrites only the expect section, and the rewrit
                                                Catch::Contains("outcomes: {p1: 0.0625, p2: 0, p3: 0.9375, p4: 0}") &&
                                                Catch::Contains("epsilon: 1e-6"));
     scratch.write("garden-tiny.yaml", rewritten);
-    const RegressionCase again = loadRegressionCase(file);
+    const RegressionCase again = loadRegressionCase(file, kGardenFormat);
     const Observed observed = observe(again);
     CHECK(compare(again, observed).failures() == 0);
     CHECK(updateExpectations(again, observed).changes.empty());
 
     SECTION("a file without expectations gets the sizes and the equal-weight policy appended") {
         const std::string bare = scratch.write("bare.yaml", moved.substr(0, expectAt));
-        const RegressionCase b = loadRegressionCase(bare);
+        const RegressionCase b = loadRegressionCase(bare, kGardenFormat);
         CHECK_FALSE(b.hasSection);
         const Observed ob = observe(b);
         CHECK(failedChecks(compare(b, ob)) == std::vector<std::string>{"expect"});
@@ -491,7 +501,7 @@ TEST_CASE("Regression: bad expectations are InputErrors naming file, line and ke
     const std::string tiny = readFile(repositoryPath("scenarios/garden-tiny.yaml"));
     const std::string file = scratch.write("t.yaml", replacedOnce(tiny, "      verdict: PASS", "      verdict: MAYBE"));
     CHECK_THROWS_WITH(
-        loadRegressionCase(file),
+        loadRegressionCase(file, kGardenFormat),
         Catch::StartsWith(file + ":") && Catch::Contains(": expect.validation[0].verdict: expected PASS or FAIL"));
 }
 
@@ -518,7 +528,7 @@ TEST_CASE("Regression: entries under the weak-star and strong orders, solved by 
         "    - {engine: model, order: strong, seed: 1, rollouts: 2000, verdict: PASS}\n";
     // The scenario's own order is weak-star: the second policy inherits it.
     const std::string file = scratch.write("orders.yaml", tiny.substr(0, expectAt) + "order: weak-star\n" + section);
-    const RegressionCase c = loadRegressionCase(file);
+    const RegressionCase c = loadRegressionCase(file, kGardenFormat);
     REQUIRE(c.expectations.policies.size() == 2);
     CHECK(c.expectations.policies[1].order.order == planner::StochasticOrder::weakStar);
     const Observed observed = observe(c, {2});
@@ -543,7 +553,7 @@ TEST_CASE("Regression: entries under the weak-star and strong orders, solved by 
 
     SECTION("regress --order records the order in a file without expectations") {
         const std::string bare = scratch.write("bare.yaml", tiny.substr(0, expectAt));
-        const RegressionCase b = loadRegressionCase(bare, planner::StochasticOrder::strong);
+        const RegressionCase b = loadRegressionCase(bare, kGardenFormat, planner::StochasticOrder::strong);
         const ExpectationsUpdate ub = updateExpectations(b, observe(b));
         const std::string text = withExpectSection(b.text, bare, renderExpectSection(ub.expectations));
         CHECK_THAT(text, Catch::Contains("    - weights: [1, 1, 1, 1, 1, 1]\n      order: strong\n"));

@@ -13,6 +13,7 @@
 #include "exit_codes.h"
 #include "output_dir.h"
 #include "poplar/base/atomic_file.h"
+#include "poplar/garden/garden.h"
 #include "poplar/regression/regression.h"
 #include "poplar/regression/regression_report.h"
 #include "poplar/regression/regression_update.h"
@@ -55,13 +56,14 @@ void update(const eval::RegressionCase& c, const eval::Observed& observed) {
 void run(const RegressOptions& o) {
     for (const std::string& report : {o.junit, o.json})  // an unwritable report fails before the run
         if (!report.empty()) probeWritableFolder(std::filesystem::path(report).parent_path());
+    const sim::WorldFormat format = sim::gardenFormat();  // the scenarios are gardens
     const std::vector<std::string> files =
-        eval::regressionFiles(o.paths.empty() ? std::vector<std::string>{"scenarios"} : o.paths);
+        eval::regressionFiles(o.paths.empty() ? std::vector<std::string>{"scenarios"} : o.paths, format);
     // Every file and every expectation is read before anything runs, so that bad input fails fast.
     std::optional<planner::StochasticOrder> order;
     if (!o.order.empty()) order = planner::parseStochasticOrder(o.order, {"", 0, "--order"});
     std::vector<eval::RegressionCase> cases;
-    for (const std::string& file : files) cases.push_back(eval::loadRegressionCase(file, order));
+    for (const std::string& file : files) cases.push_back(eval::loadRegressionCase(file, format, order));
     if (o.update)  // the rewritten scenario replaces the old one through a temporary file in its folder
         for (const eval::RegressionCase& c : cases) probeWritableFolder(std::filesystem::path(c.file).parent_path());
 

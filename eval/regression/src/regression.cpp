@@ -11,11 +11,8 @@
 #include "poplar/base/errors.h"
 #include "poplar/base/text_file.h"
 #include "poplar/base/yaml_reader.h"
-#include "poplar/garden/garden_mdp.h"
-#include "poplar/garden/physics_executor.h"
 #include "poplar/io/pdfa_yaml.h"
 #include "poplar/product/orders.h"
-#include "poplar/rollout/model_sampler.h"
 #include "poplar/rollout/rollout_policy.h"
 #include "poplar/solve/plan.h"
 #include "poplar/validation/rollout_tally.h"
@@ -30,12 +27,12 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// A folder's YAML file is a scenario when its top level has a `garden` key; one that is not valid YAML is taken
-/// too, so that its error is reported rather than the file silently skipped.
-bool looksLikeScenario(const fs::path& file) {
+/// A folder's YAML file is a scenario when its top level has the format's key; one that is not valid YAML is
+/// taken too, so that its error is reported rather than the file silently skipped.
+bool looksLikeScenario(const fs::path& file, const sim::WorldFormat& format) {
     try {
         const YAML::Node root = base::parseYaml(base::readTextFile(file), file.string());
-        return root.IsMap() && root["garden"];
+        return root.IsMap() && root[format.topLevelKey];
     } catch (const base::InputError&) {
         return true;
     }
@@ -86,7 +83,7 @@ CheckResult countCheck(const std::string& file, const std::string& key, const Ex
 
 }  // namespace
 
-std::vector<std::string> regressionFiles(const std::vector<std::string>& paths) {
+std::vector<std::string> regressionFiles(const std::vector<std::string>& paths, const sim::WorldFormat& format) {
     std::vector<std::string> files;
     for (const std::string& path : paths) {
         if (!fs::exists(path)) throw base::InputError(base::SourceLocation{path, 0, ""}, "no such file or folder");
@@ -97,30 +94,32 @@ std::vector<std::string> regressionFiles(const std::vector<std::string>& paths) 
         std::vector<std::string> found;
         for (const fs::directory_entry& entry : fs::directory_iterator(path)) {
             const std::string ext = entry.path().extension().string();
-            if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml") && looksLikeScenario(entry.path()))
+            if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml") && looksLikeScenario(entry.path(), format))
                 found.push_back(entry.path().lexically_normal().string());
         }
         if (found.empty())
-            throw base::InputError(base::SourceLocation{path, 0, ""},
-                                   "no scenario files in this folder (YAML files with a top-level `garden` key)");
+            throw base::InputError(
+                base::SourceLocation{path, 0, ""},
+                "no scenario files in this folder (YAML files with a top-level `" + format.topLevelKey + "` key)");
         std::sort(found.begin(), found.end());
         files.insert(files.end(), found.begin(), found.end());
     }
     return files;
 }
 
-RegressionCase loadRegressionCase(const std::string& file, std::optional<planner::StochasticOrder> order) {
+RegressionCase loadRegressionCase(const std::string& file, const sim::WorldFormat& format,
+                                  std::optional<planner::StochasticOrder> order) {
     std::string text = base::readTextFile(file, "scenario file");
-    sim::Scenario scenario = sim::parseScenario(text, file);
-    if (scenario.preferences.empty())
+    std::unique_ptr<sim::World> world = format.read(text, file);
+    if (world->preferences().empty())
         throw base::InputError(base::SourceLocation{file, 0, "preferences"},
                                "missing: a regression run needs the preferences");
-    planner::Pdfa pdfa = planner::loadPdfa(scenario.preferences);
-    const planner::StochasticOrder entries = order.value_or(scenario.order.value_or(planner::StochasticOrder::weak));
+    planner::Pdfa pdfa = planner::loadPdfa(world->preferences());
+    const planner::StochasticOrder entries = order.value_or(world->order().value_or(planner::StochasticOrder::weak));
     std::optional<Expectations> parsed = parseExpectations(text, file, pdfa, entries);
     const bool hasSection = parsed.has_value();
     Expectations expectations = hasSection ? std::move(*parsed) : defaultExpectations(file, pdfa, entries);
-    return RegressionCase{file,       std::move(text),        std::move(scenario), std::move(pdfa),
+    return RegressionCase{file,       std::move(text),        std::move(world), std::move(pdfa),
                           hasSection, std::move(expectations)};
 }
 
@@ -144,9 +143,8 @@ namespace {
 
 /// Runs every validation of `e` under `order` on the plan of that order; `start[i]` is the index in
 /// plan.weighted of validation i's first policy.
-void runValidations(const RegressionCase& c, const sim::GardenMdp& garden, const planner::Plan& plan,
-                    planner::StochasticOrder order, const std::vector<std::size_t>& start,
-                    const RegressionOptions& options, Observed& o) {
+void runValidations(const RegressionCase& c, const planner::Plan& plan, planner::StochasticOrder order,
+                    const std::vector<std::size_t>& start, const RegressionOptions& options, Observed& o) {
     const Expectations& e = c.expectations;
     for (std::size_t i = 0; i < e.validations.size(); ++i) {
         const ValidationExpectation& v = e.validations[i];
@@ -158,11 +156,8 @@ void runValidations(const RegressionCase& c, const sim::GardenMdp& garden, const
         for (std::size_t k = 0; k < count; ++k) {
             const planner::WeightedResult& r = plan.weighted[start[i] + k];
             const sim::RolloutPolicy policy(plan.product, r.policy);
-            std::unique_ptr<sim::RolloutEngine> engine;
-            if (v.engine == "physics")
-                engine = std::make_unique<sim::PhysicsExecutor>(c.scenario, garden, plan.product, c.pdfa, policy);
-            else
-                engine = std::make_unique<sim::ModelSampler>(plan.product, policy);
+            const std::unique_ptr<sim::RolloutEngine> engine =
+                c.world->makeEngine(v.engine, plan.product, c.pdfa, policy);
             sim::RolloutOptions ro;
             ro.seed = v.seed.value;
             ro.rollouts = v.rollouts.value;
@@ -186,7 +181,6 @@ void runValidations(const RegressionCase& c, const sim::GardenMdp& garden, const
 Observed observe(const RegressionCase& c, const RegressionOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const Expectations& e = c.expectations;
-    const sim::GardenMdp garden(c.scenario);
 
     // The orders the entries are checked under (the section's when no entry names one); one plan each.
     std::vector<planner::StochasticOrder> orders;
@@ -220,7 +214,7 @@ Observed observe(const RegressionCase& c, const RegressionOptions& options) {
         request.front = e.front && e.front->order.order == order;
         if (request.front) request.frontOptions.epsilon = e.front->epsilon.value;
         request.solverOptions.threads = static_cast<std::size_t>(std::max(1, options.threads));
-        const planner::Plan plan = planner::makePlan(garden.mdp(), c.pdfa, request);
+        const planner::Plan plan = planner::makePlan(c.world->mdp(), c.pdfa, request);
 
         o.sizes[static_cast<std::size_t>(ModelSize::MdpStates)] = plan.mdpStates;
         o.sizes[static_cast<std::size_t>(ModelSize::MdpTransitions)] = plan.mdpTransitions;
@@ -233,7 +227,7 @@ Observed observe(const RegressionCase& c, const RegressionOptions& options) {
             o.frontVertices = plan.front->vertices.size();
             o.frontGap = plan.front->gap;
         }
-        runValidations(c, garden, plan, order, validationStart, options, o);
+        runValidations(c, plan, order, validationStart, options, o);
     }
     o.seconds = secondsSince(start);
     return o;
@@ -247,7 +241,7 @@ std::size_t ScenarioReport::failures() const {
 }
 
 ScenarioReport compare(const RegressionCase& c, const Observed& observed) {
-    ScenarioReport report{c.scenario.name, c.file, {}, observed.seconds};
+    ScenarioReport report{c.world->name(), c.file, {}, observed.seconds};
     const Expectations& e = c.expectations;
     const std::string& file = c.file;
     if (!c.hasSection) {

@@ -5,38 +5,40 @@
 /// describes the suite, regression_report.h its outputs and regression_update.h how expectations are rewritten.
 
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "poplar/automata/pdfa.h"
-#include "poplar/garden/scenario.h"
 #include "poplar/regression/expectations.h"
+#include "poplar/rollout/world.h"
 #include "poplar/validation/validation.h"
 
 namespace poplar::eval {
 
 /// The scenario files a run covers: each path that is a file, as given; for each folder, its `*.yaml` and
-/// `*.yml` files whose top level has a `garden` key (so PDFA files next to the scenarios are skipped), sorted by
-/// name, not recursing. Throws InputError for a path that does not exist and for a folder without scenarios.
-std::vector<std::string> regressionFiles(const std::vector<std::string>& paths);
+/// `*.yml` files whose top level has the format's key (the garden's: `garden`, so PDFA files next to the
+/// scenarios are skipped), sorted by name, not recursing. Throws InputError for a path that does not exist and
+/// for a folder without scenarios.
+std::vector<std::string> regressionFiles(const std::vector<std::string>& paths, const sim::WorldFormat& format);
 
 /// A scenario file ready to run.
 struct RegressionCase {
     std::string file;
-    std::string text;  ///< the file's content
-    sim::Scenario scenario;
+    std::string text;                   ///< the file's content
+    std::unique_ptr<sim::World> world;  ///< the scenario's world: its MDP and its rollout engines
     planner::Pdfa pdfa;
     bool hasSection = false;    ///< the file has an `expect:` section
     Expectations expectations;  ///< the section; without one, defaultExpectations (what an update records)
 };
 
-/// Reads a scenario file, its PDFA and its expectations. Entries that name no `order` are checked under `order`
-/// when given (`regress --order`), else under the scenario's `order:`, else the weak order. Throws InputError
-/// naming the file, line and key of any problem in any of them (e.g. a class name that the PDFA does not have, or
-/// a weight vector of the wrong length).
-RegressionCase loadRegressionCase(const std::string& file,
+/// Reads a scenario file (as `format` says; this builds the world's MDP), its PDFA and its expectations. Entries
+/// that name no `order` are checked under `order` when given (`regress --order`), else under the scenario's
+/// `order:`, else the weak order. Throws InputError naming the file, line and key of any problem in any of them
+/// (e.g. a class name that the PDFA does not have, or a weight vector of the wrong length).
+RegressionCase loadRegressionCase(const std::string& file, const sim::WorldFormat& format,
                                   std::optional<planner::StochasticOrder> order = std::nullopt);
 
 /// What an update records for a file without expectations: all four model sizes and the equal-weight policy
@@ -64,13 +66,13 @@ struct Observed {
     std::optional<std::size_t> frontVertices;          ///< when a front is expected
     double frontGap = 0;
     std::vector<Validation> validations;  ///< one per ValidationExpectation
-    double seconds = 0;                   ///< the whole case: model, product, solves, front, rollouts
+    double seconds = 0;  ///< the whole case: product, solves, front, rollouts (not the MDP: see loadRegressionCase)
 
     std::uint64_t size(ModelSize s) const { return sizes[static_cast<std::size_t>(s)]; }
 };
 
-/// Builds the abstract MDP and the product, solves every weight vector the expectations name, computes the
-/// front when one is expected and runs every validation.
+/// Builds the product of the world's MDP, solves every weight vector the expectations name, computes the front
+/// when one is expected and runs every validation with the world's engine of that name.
 Observed observe(const RegressionCase& c, const RegressionOptions& options = {});
 
 /// Whether `got` is within `tolerance` of `expected` (a NaN is never within).
