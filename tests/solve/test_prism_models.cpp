@@ -8,6 +8,7 @@
 
 #include "poplar/io/pdfa_yaml.h"
 #include "poplar/io/prism_io.h"
+#include "poplar/product/orders.h"
 #include "poplar/solve/plan.h"
 
 using namespace poplar::planner;
