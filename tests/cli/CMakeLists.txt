@@ -1,6 +1,6 @@
 # The CLI on bad input: exit codes, messages, no partial outputs (bad_input.sh; docs/robustness.md).
 add_test(NAME "cli: bad input" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:poplar>
-                                       ${PROJECT_SOURCE_DIR})
+                                       ${PROJECT_SOURCE_DIR} $<IF:$<BOOL:${POPLAR_SANITIZE}>,sanitized,plain>)
 set_tests_properties("cli: bad input" PROPERTIES LABELS cli TIMEOUT 1200)
 
 # `poplar compare` on a scenario solved by hand (compare.sh; docs/orders.md).

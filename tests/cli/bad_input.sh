@@ -2,10 +2,11 @@
 # The CLI on bad input (docs/robustness.md): runs the built poplar binary on each kind of bad input and checks the
 # exit code (2), the message on stderr, and that nothing was written: every case runs in a fresh empty working
 # folder, which must still be empty afterwards, and no folder named by --out may appear. A few good runs check
-# the output folder rules and the verbose memory estimate. Usage: bad_input.sh POPLAR_BINARY SOURCE_DIR
+# the output folder rules and the verbose memory estimate. Usage: bad_input.sh POPLAR_BINARY SOURCE_DIR [sanitized]
 set -u
 poplar=$(realpath "$1")
 src=$(realpath "$2")
+sanitized=${3:-}  # "sanitized" for a sanitizer build: no address-space limits then
 work=$(mktemp -d "${TMPDIR:-/tmp}/poplar-cli-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 inputs="$work/inputs"
@@ -104,6 +105,21 @@ bad "give either a scenario or --tra/--lab, not both" plan "$small" --tra "$pris
 bad "no model: give a scenario file, or --tra and --lab with --pdfa" plan --tra "$prism/small.tra" "$out"
 bad "--tra/--lab need --pdfa" plan --tra "$prism/small.tra" --lab "$prism/small.lab" "$out"
 bad "preferences: the scenario names no preference automaton; add the key or give --pdfa" plan "$nopref" "$out"
+# Memory: the garden MDP is counted before it is allocated and refused above --max-memory (MiB); the same for the
+# product's index. Without sanitizers (which reserve terabytes of address space), the issue's case: a 64x64 garden
+# with battery 44 under a 3 GB address-space limit is refused with exit 2 instead of std::bad_alloc.
+bad "garden.yaml:5: garden: the garden MDP would have 10460 states" plan "$garden" --max-memory 1 "$out"
+bad "garden.yaml:5: garden: the garden MDP would have 10460 states" validate "$garden" --max-memory 1 "$out"
+bad "--max-memory: Value 0 not in range" plan "$garden" --max-memory 0 "$out"
+if [ "$sanitized" != sanitized ]; then
+    big=$(variant big 's/^  width: 5/  width: 64/; s/^  height: 4/  height: 64/; s/battery: 12/battery: 44/; s/^  region: .*/  region: [[2, 0], [3, 0], [2, 1], [3, 1]]/')
+    real_poplar=$poplar
+    poplar="$inputs/limited-poplar"
+    printf '#!/usr/bin/env bash\nulimit -v 3000000\nexec "%s" "$@"\n' "$real_poplar" >"$poplar"
+    chmod +x "$poplar"
+    bad "big.yaml:5: garden: " plan "$big" "$out"
+    poplar=$real_poplar
+fi
 # A PDFA proposition the model lacks (a typo: tulp for tulip) would never be true.
 sed 's/tulip/tulp/g' "$pdfa" >"$inputs/typo.pdfa.yaml"
 bad "typo.pdfa.yaml:4: propositions: proposition 'tulp' does not occur in the model, whose propositions are tulip, orchid, daisy" plan "$small" --pdfa "$inputs/typo.pdfa.yaml" "$out"

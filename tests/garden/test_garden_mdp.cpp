@@ -207,6 +207,25 @@ TEST_CASE("the garden MDP has the paper's sizes", "[garden]") {
     CHECK(sto.mdp().model().numTransitions() == 779396);
 }
 
+TEST_CASE("the garden MDP is counted before it is allocated and refused above the memory limit", "[garden]") {
+    const Scenario sc = scenario("scenarios/garden.yaml");
+    const GardenMdp built(sc);
+    const SparseModel& m = built.mdp().model();
+    // The spec's sizes (above), so the count that the limit is checked against is the built model's.
+    const std::uint64_t bytes = GardenMdp::estimateBytes(10460, m.numRows(), 280643);
+    CHECK(GardenMdp(sc, bytes).mdp().numStates() == 10460);
+    try {
+        GardenMdp tooSmall(sc, bytes - 1);
+        FAIL("no LimitError");
+    } catch (const poplar::base::LimitError& e) {
+        CHECK(e.where().file == sc.sourceFile);
+        CHECK(e.where().line == sc.gardenLine);
+        CHECK(sc.gardenLine == 5);  // the garden: mapping starts at line 5 of garden.yaml (its first key)
+        CHECK_THAT(e.what(), Catch::Contains("the garden MDP would have 10460 states, " +
+                                             std::to_string(m.numRows()) + " choices and 280643 transitions"));
+    }
+}
+
 TEST_CASE("garden states are numbered breadth-first with s_bot last", "[garden]") {
     const GardenMdp g(scenario("scenarios/garden.yaml"));
     const auto& mdp = g.mdp();

@@ -45,10 +45,11 @@ void run(const ExportOptions& o, const GlobalOptions& global) {
     if (o.what == "mdp") {
         view = planner::explicitView(model.mdp());
     } else {
-        announceProduct(model.mdp(), *model.pdfa, o.maxStates, global.verbose);
+        announceProduct(model, o.maxStates, global.verbose);
         ProgressBar bar("product", global.quiet);
         planner::ProductOptions po;
         po.maxStates = o.maxStates;
+        limitProduct(model, po);
         po.progress = bar.callback();
         product = planner::buildProduct(model.mdp(), *model.pdfa, po);
         objectives = planner::makeObjectives(*model.pdfa);

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "poplar/base/errors.h"
+#include "poplar/base/memory_budget.h"
 #include "poplar/io/pdfa_yaml.h"
 #include "poplar/io/prism_io.h"
 
@@ -15,11 +16,25 @@ void addModelOptions(CLI::App& cmd, ModelOptions& options) {
     cmd.add_option("--lab", options.lab, "PRISM explicit labels (.lab), with --tra");
     cmd.add_option("--sta", options.sta, "PRISM explicit state names (.sta), optional with --tra");
     cmd.add_option("--pdfa", options.pdfa, "Preference DFA (YAML); with --tra, or to override a scenario's");
+    cmd.add_option("--max-memory", options.maxMemoryMiB,
+                   "Refuse an MDP or product index estimated above this many MiB (default: the machine's memory, "
+                   "or ulimit -v when smaller)")
+        ->check(CLI::PositiveNumber);
 }
 
 std::string LoadedModel::name() const {
     if (scenario) return scenario->name;
     return "model";
+}
+
+base::SourceLocation LoadedModel::where() const {
+    if (scenario) return base::SourceLocation{scenario->sourceFile, scenario->gardenLine, "garden"};
+    return base::SourceLocation{traFile, 1, ""};
+}
+
+void limitProduct(const LoadedModel& model, planner::ProductOptions& options) {
+    options.maxBytes = model.memoryBudget;
+    options.source = model.where();
 }
 
 LoadedModel loadModel(const ModelOptions& o, const EarlyCheck& check) {
@@ -39,9 +54,11 @@ LoadedModel loadModel(const ModelOptions& o, const EarlyCheck& check) {
                                "the scenario names no preference automaton; add the key or give --pdfa");
     m.pdfa = std::make_unique<planner::Pdfa>(planner::loadPdfa(pdfaPath));
     if (check) check(m);
+    m.memoryBudget = base::memoryBudget(o.maxMemoryMiB);
+    m.traFile = o.tra;
     const auto start = std::chrono::steady_clock::now();
     if (m.scenario)
-        m.garden = std::make_unique<sim::GardenMdp>(*m.scenario);
+        m.garden = std::make_unique<sim::GardenMdp>(*m.scenario, m.memoryBudget);
     else
         m.imported = std::make_unique<planner::LabeledMdp>(planner::importPrism(o.tra, o.lab, o.sta));
     m.mdpSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

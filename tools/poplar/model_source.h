@@ -8,10 +8,12 @@
 #include <string>
 
 #include "poplar/automata/pdfa.h"
+#include "poplar/base/errors.h"
 #include "poplar/garden/garden_engines.h"
 #include "poplar/garden/garden_mdp.h"
 #include "poplar/garden/scenario.h"
 #include "poplar/model/labeled_mdp.h"
+#include "poplar/product/product.h"
 #include "poplar/rollout/engine_factory.h"
 
 namespace poplar::cli {
@@ -19,9 +21,10 @@ namespace poplar::cli {
 struct ModelOptions {
     std::string scenario;
     std::string tra, lab, sta, pdfa;
+    std::uint64_t maxMemoryMiB = 0;  ///< --max-memory; 0: base::defaultMemoryBudget()
 };
 
-/// Adds the positional SCENARIO and --tra/--lab/--sta/--pdfa to a subcommand.
+/// Adds the positional SCENARIO, --tra/--lab/--sta/--pdfa and --max-memory to a subcommand.
 void addModelOptions(CLI::App& cmd, ModelOptions& options);
 
 /// A loaded model: the labeled MDP, its PDFA, and for scenarios the scenario and its garden MDP.
@@ -31,11 +34,18 @@ struct LoadedModel {
     std::unique_ptr<planner::LabeledMdp> imported;
     std::unique_ptr<planner::Pdfa> pdfa;
     double mdpSeconds = 0;
+    std::uint64_t memoryBudget = UINT64_MAX;  ///< bytes the MDP and the product's index may take
+    std::string traFile;                      ///< the .tra file of an imported model
 
     const planner::LabeledMdp& mdp() const { return garden ? garden->mdp() : *imported; }
     /// A short name for messages and file names.
     std::string name() const;
+    /// The file (and line) the model comes from, for messages about its size.
+    base::SourceLocation where() const;
 };
+
+/// Sets a product build's memory budget (the model's) and the model's file and line for its LimitErrors.
+void limitProduct(const LoadedModel& model, planner::ProductOptions& options);
 
 /// Checks a command's options against a model whose scenario and PDFA are read but whose MDP is not built yet
 /// (mdp() is not available): the output folder, option values that depend on the PDFA.

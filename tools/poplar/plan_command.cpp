@@ -83,7 +83,7 @@ void run(const PlanCommandOptions& o, const GlobalOptions& global) {
     std::printf("MDP: %u states, %zu transitions (built in %.3f s)\n", model.mdp().numStates(),
                 model.mdp().model().numTransitions(), model.mdpSeconds);
     planner::PlanRequest request = makeRequest(o.plan, model);
-    announceProduct(model.mdp(), *model.pdfa, request.productOptions.maxStates, global.verbose);
+    announceProduct(model, request.productOptions.maxStates, global.verbose);
     ProgressBar bar("product", global.quiet);
     request.productOptions.progress = bar.callback();
     request.frontOptions.progress = bar.callback();

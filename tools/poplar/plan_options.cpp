@@ -41,6 +41,7 @@ planner::PlanRequest makeRequest(const PlanOptions& o, const LoadedModel& model)
     r.front = o.front;
     r.frontOptions.epsilon = o.epsilon;
     r.productOptions.maxStates = o.maxStates;
+    limitProduct(model, r.productOptions);
     r.solverOptions.threads = static_cast<std::size_t>(sim::defaultThreads());
     return r;
 }

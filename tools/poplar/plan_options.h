@@ -26,7 +26,7 @@ void addPlanOptions(CLI::App& cmd, PlanOptions& options);
 /// The order to plan for: --order when given, else the scenario's `order:`, else weak.
 planner::StochasticOrder orderFor(const PlanOptions& options, const LoadedModel& model);
 
-/// The request for these options; weights are parsed against the order's number of objectives.
+/// The request for these options (weights parsed against the order's number of objectives; the model's memory limit).
 planner::PlanRequest makeRequest(const PlanOptions& options, const LoadedModel& model);
 
 }  // namespace poplar::cli

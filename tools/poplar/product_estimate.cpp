@@ -1,23 +1,12 @@
 #include "product_estimate.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 
 #include "poplar/base/errors.h"
+#include "poplar/base/memory_budget.h"
 
 namespace poplar::cli {
-
-namespace {
-
-std::string mib(std::uint64_t bytes) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.1f MiB", double(bytes) / double(1u << 20));
-    return buffer;
-}
-
-}  // namespace
 
 ProductEstimate estimateProduct(const planner::LabeledMdp& mdp, const planner::Pdfa& pdfa, std::size_t maxStates) {
     const planner::SparseModel& m = mdp.model();
@@ -33,21 +22,20 @@ ProductEstimate estimateProduct(const planner::LabeledMdp& mdp, const planner::P
 
 std::string describe(const ProductEstimate& e) {
     return "product memory estimate: at most " + std::to_string(e.states) + " states, " + std::to_string(e.rows) +
-           " choices, " + std::to_string(e.transitions) + " transitions: about " + mib(e.bytes()) +
-           " (of which the (s, q) index of " + std::to_string(e.pairs) + " pairs: " + mib(e.indexBytes()) + ")";
+           " choices, " + std::to_string(e.transitions) + " transitions: about " + base::formatMiB(e.bytes()) +
+           " (of which the (s, q) index of " + std::to_string(e.pairs) + " pairs: " + base::formatMiB(e.indexBytes()) +
+           ")";
 }
 
-void announceProduct(const planner::LabeledMdp& mdp, const planner::Pdfa& pdfa, std::size_t maxStates, bool verbose) {
-    const ProductEstimate e = estimateProduct(mdp, pdfa, maxStates);
+void announceProduct(const LoadedModel& model, std::size_t maxStates, bool verbose) {
+    const ProductEstimate e = estimateProduct(model.mdp(), *model.pdfa, maxStates);
     if (verbose) std::printf("%s\n", describe(e).c_str());
-    const long pages = ::sysconf(_SC_PHYS_PAGES);
-    const long pageSize = ::sysconf(_SC_PAGE_SIZE);
-    if (pages <= 0 || pageSize <= 0) return;  // unknown: nothing to compare with
-    const std::uint64_t physical = std::uint64_t(pages) * std::uint64_t(pageSize);
-    if (e.indexBytes() > physical)
-        throw base::LimitError("the product's (s, q) index of " + std::to_string(e.pairs) + " pairs needs " +
-                               mib(e.indexBytes()) + ", more than this machine's " + mib(physical) +
-                               " of memory (use a smaller MDP or PDFA)");
+    if (e.indexBytes() > model.memoryBudget)
+        throw base::LimitError(model.where(), "the product's (s, q) index of " + std::to_string(e.pairs) +
+                                                  " pairs needs " + base::formatMiB(e.indexBytes()) +
+                                                  ", more than the limit of " + base::formatMiB(model.memoryBudget) +
+                                                  " (--max-memory; default: the machine's memory or ulimit -v); use "
+                                                  "a smaller MDP or PDFA");
 }
 
 }  // namespace poplar::cli

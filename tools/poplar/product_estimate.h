@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "model_source.h"
 #include "poplar/automata/pdfa.h"
 #include "poplar/model/labeled_mdp.h"
 #include "poplar/product/product.h"
@@ -31,9 +32,9 @@ ProductEstimate estimateProduct(const planner::LabeledMdp& mdp, const planner::P
 /// One line for verbose mode: the bounds and the bytes in MiB.
 std::string describe(const ProductEstimate& estimate);
 
-/// Before a product is built: prints describe(estimate) when `verbose`, and throws LimitError when the dense index
-/// alone, which the build allocates in full, exceeds the machine's physical memory (the build would otherwise end
-/// in std::bad_alloc or be killed).
-void announceProduct(const planner::LabeledMdp& mdp, const planner::Pdfa& pdfa, std::size_t maxStates, bool verbose);
+/// Before a product is built: prints describe(estimate) when `verbose`, and throws LimitError at the model's file
+/// and line when the dense index alone, which the build allocates in full, exceeds the model's memory budget
+/// (--max-memory; the build would otherwise end in std::bad_alloc or be killed).
+void announceProduct(const LoadedModel& model, std::size_t maxStates, bool verbose);
 
 }  // namespace poplar::cli

@@ -26,6 +26,13 @@ void SparseModelBuilder::setActionNames(std::vector<std::string> names) {
     model_.actionNames_ = std::move(names);
 }
 
+std::size_t SparseModelBuilder::bytesAllocated() const {
+    const SparseModel& m = model_;
+    return m.groupStart_.capacity() * sizeof(RowId) + m.rowStart_.capacity() * sizeof(std::uint32_t) +
+           m.column_.capacity() * sizeof(StateId) + m.prob_.capacity() * sizeof(double) +
+           m.rowAction_.capacity() * sizeof(ActionId);
+}
+
 void SparseModelBuilder::startState() {
     closeState();
     open_ = true;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <new>
 
+#include "poplar/base/errors.h"
 #include "poplar/product/orders.h"
 
 namespace poplar::planner {
@@ -30,6 +32,19 @@ nlohmann::json policyJson(const WeightedResult& r, const Pdfa& pdfa, const std::
             {"gap", r.gap}};
 }
 
+/// The solver's arrays; an allocation that fails is a LimitError at the model's file and line.
+WeightedSolver solverFor(const Product& product, const Objectives& objectives, const PlanRequest& request) {
+    try {
+        return WeightedSolver(product, objectives, request.solverOptions);
+    } catch (const std::bad_alloc&) {
+        throw base::LimitError(request.productOptions.source,
+                               "out of memory while preparing the solver for the product of " +
+                                   std::to_string(product.model.numStates()) + " states and " +
+                                   std::to_string(product.model.numTransitions()) +
+                                   " transitions; use a smaller MDP or PDFA, or more memory");
+    }
+}
+
 }  // namespace
 
 Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& request, double mdpSeconds) {
@@ -42,7 +57,7 @@ Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& reques
     plan.objectives = makeObjectives(pdfa, request.order);
     plan.timings.product = secondsSince(t);
 
-    const WeightedSolver solver(plan.product, plan.objectives, request.solverOptions);
+    const WeightedSolver solver = solverFor(plan.product, plan.objectives, request);
     t = std::chrono::steady_clock::now();
     plan.weighted = solver.solveMany(request.weights);
     plan.timings.weighted = secondsSince(t);

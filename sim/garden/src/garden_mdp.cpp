@@ -5,6 +5,7 @@
 #include <span>
 #include <utility>
 
+#include "poplar/base/memory_budget.h"
 #include "poplar/model/sparse_model.h"
 
 namespace poplar::sim {
@@ -136,7 +137,7 @@ std::vector<int> makeRegionIndex(const Scenario& sc) {
 
 }  // namespace
 
-GardenMdp::GardenMdp(const Scenario& scenario)
+GardenMdp::GardenMdp(const Scenario& scenario, std::uint64_t maxBytes)
     : width_(scenario.width),
       height_(scenario.height),
       dryCount_(static_cast<int>(scenario.rainStart.size())),
@@ -144,9 +145,16 @@ GardenMdp::GardenMdp(const Scenario& scenario)
       battery_(scenario.battery),
       regionCount_(static_cast<int>(scenario.birdRegion.size())),
       regionIndex_(makeRegionIndex(scenario)),
-      mdp_(build(scenario)) {}
+      mdp_(build(scenario, maxBytes)) {}
 
-planner::LabeledMdp GardenMdp::build(const Scenario& sc) {
+std::uint64_t GardenMdp::estimateBytes(std::uint64_t states, std::uint64_t rows, std::uint64_t transitions) {
+    // A name such as "bee(10,12) bird(3,1) R2 b40" outgrows the short-string buffer: its heap block counts too.
+    constexpr std::uint64_t kBytesPerName = sizeof(std::string) + 32;
+    return states * (planner::SparseModel::kBytesPerState + sizeof(Label) + kBytesPerName) +
+           rows * planner::SparseModel::kBytesPerRow + transitions * planner::SparseModel::kBytesPerEntry;
+}
+
+planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes) {
     // loadScenario validates user input; a scenario built in code must satisfy the same rules.
     POPLAR_ASSERT(battery_ >= 0, "negative battery");
     POPLAR_ASSERT(dryCount_ > 0 && rainCount_ > 0, "empty rain arrays");
@@ -163,7 +171,7 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc) {
         if (keys > kMaxKeys) {
             const std::string limit = std::to_string(kMaxKeys);
             throw base::LimitError(
-                base::SourceLocation{sc.sourceFile, 0, ""},
+                base::SourceLocation{sc.sourceFile, sc.gardenLine, "garden"},
                 "more than " + limit + " abstract states (bee cells x bird cells x weather values x " +
                     "battery levels); shrink the grid, the bird's region, the rain arrays or the battery");
         }
@@ -194,6 +202,17 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc) {
             });
         }
     }
+
+    // Counted, not yet allocated: refuse what would not fit.
+    const std::uint64_t bytes = estimateBytes(states_.size() + 1, rows, entries);
+    if (bytes > maxBytes)
+        throw base::LimitError(base::SourceLocation{sc.sourceFile, sc.gardenLine, "garden"},
+                               "the garden MDP would have " + std::to_string(states_.size() + 1) + " states, " +
+                                   std::to_string(rows) + " choices and " + std::to_string(entries) +
+                                   " transitions, about " + base::formatMiB(bytes) + ", more than the limit of " +
+                                   base::formatMiB(maxBytes) +
+                                   " (--max-memory; default: the machine's memory or ulimit -v); shrink the grid, "
+                                   "the bird's region or the battery");
 
     // The rows, state by state in discovery order; s_bot comes last.
     const auto terminal = static_cast<StateId>(states_.size());

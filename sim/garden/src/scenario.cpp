@@ -128,6 +128,7 @@ Scenario readScenario(const Reader& r, const YAML::Node& root, const std::string
     s.name = r.readString(top.required("name"), "name");
 
     YamlMap garden(r, top.required("garden"), "garden", {"width", "height", "flowers"});
+    s.gardenLine = garden.line();
     s.width = r.integer(garden.required("width"), "garden.width", 1, kMaxGridSide);
     s.height = r.integer(garden.required("height"), "garden.height", 1, kMaxGridSide);
     readFlowers(r, garden.required("flowers"), "garden.flowers", s);

@@ -89,6 +89,8 @@ class SparseModelBuilder {
     void addEntry(StateId successor, double probability);
 
     std::size_t numStartedStates() const { return model_.groupStart_.size() - 1 + (open_ ? 1 : 0); }
+    /// The bytes its arrays hold so far (their capacities), for memory limits during a build.
+    std::size_t bytesAllocated() const;
 
     /// Closes the model. Every column must be < the number of states.
     SparseModel build(StateId initial) &&;

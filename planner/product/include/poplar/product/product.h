@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "poplar/automata/pdfa.h"
+#include "poplar/base/errors.h"
 #include "poplar/model/labeled_mdp.h"
 #include "poplar/model/sparse_model.h"
 #include "poplar/product/stochastic_order.h"
@@ -21,6 +22,10 @@ using ProgressFn = std::function<void(std::size_t done, std::size_t total)>;
 struct ProductOptions {
     /// The build stops with a LimitError once the product has more states than this.
     std::size_t maxStates = 50'000'000;
+    /// The build stops with a LimitError once its arrays hold more bytes than this, or when an allocation fails.
+    std::uint64_t maxBytes = UINT64_MAX;
+    /// The model's file and line, named by those errors (empty: none).
+    base::SourceLocation source;
     ProgressFn progress;
 };
 

@@ -36,8 +36,12 @@ struct GardenState {
 class GardenMdp {
   public:
     /// Builds the reachable MDP of `scenario` (bee.intended is the planner's actuation probability). Throws
-    /// LimitError when the scenario's abstract state space is too large to index.
-    explicit GardenMdp(const Scenario& scenario);
+    /// LimitError at the scenario's `garden:` line when its abstract state space is too large to index, or when
+    /// the MDP, counted before it is allocated, would take more than `maxBytes` (estimateBytes).
+    explicit GardenMdp(const Scenario& scenario, std::uint64_t maxBytes = UINT64_MAX);
+
+    /// The bytes an MDP of these sizes takes: the sparse model, a label and a state name per state.
+    static std::uint64_t estimateBytes(std::uint64_t states, std::uint64_t rows, std::uint64_t transitions);
 
     const planner::LabeledMdp& mdp() const { return mdp_; }
     /// The MDP state of an abstract state, if it is reachable.
@@ -60,7 +64,7 @@ class GardenMdp {
     std::vector<planner::StateId> index_;  // dense key -> state id or kNoState
     planner::LabeledMdp mdp_;
 
-    planner::LabeledMdp build(const Scenario& scenario);
+    planner::LabeledMdp build(const Scenario& scenario, std::uint64_t maxBytes);
     std::uint64_t key(const GardenState& s) const;  // s must be in range (see inRange)
     bool inRange(const GardenState& s) const;
 };

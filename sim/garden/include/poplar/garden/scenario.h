@@ -45,6 +45,7 @@ struct SimConfig {
 struct Scenario {
     std::string name;
     std::string sourceFile;  ///< path the scenario was read from ("" when built in code)
+    int gardenLine = 0;      ///< line of its `garden:` section, for messages about the model's size (0: unknown)
     int width = 5;
     int height = 4;
     std::vector<FlowerKind> flowers;  ///< in file order; each kind is a proposition
