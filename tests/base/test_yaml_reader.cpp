@@ -31,11 +31,13 @@ TEST_CASE("parseYaml names the line and column of a syntax error, with an option
     CHECK(errorOf([] { parseYaml("a: 1\nb: [1, 2\n", "f.yaml"); }).rfind("f.yaml:3: YAML syntax error at column", 0) ==
           0);
     const std::string hinted = errorOf([] {
-        parseYaml("a: 1\nb: [1, 2\n", "f.yaml", [](std::string_view line) { return "line '" + std::string(line) + "'"; });
+        parseYaml("a: 1\nb: [1, 2\n", "f.yaml",
+                  [](std::string_view line) { return "line '" + std::string(line) + "'"; });
     });
     CHECK_THAT(hinted, Contains("(line '')"));  // the error is at the end of the text: an empty line
-    CHECK(errorOf([] { parseYaml(std::string(600, '[') + std::string(600, ']'), "deep.yaml"); })
-              .rfind("deep.yaml:1: YAML nested too deeply (", 0) == 0);
+    CHECK(errorOf([] {
+              parseYaml(std::string(600, '[') + std::string(600, ']'), "deep.yaml");
+          }).rfind("deep.yaml:1: YAML nested too deeply (", 0) == 0);
     CHECK(parseYaml("x: 2\n", "f.yaml")["x"].Scalar() == "2");
 }
 
@@ -50,10 +52,12 @@ TEST_CASE("YamlMap refuses unknown, repeated and missing keys at their lines", "
     CHECK(!m.get("c"));
     CHECK(m.line() == 2);
     CHECK(errorOf([&] { m.required("c"); }) == "f.yaml:2: top.c: missing required key");
-    CHECK(errorOf([&] { YamlMap(r, parseYaml("a: 1\nz: 2\n", "f.yaml"), "", {"a", "b"}); }) ==
-          "f.yaml:2: z: unknown key (expected one of: a, b)");
-    CHECK(errorOf([&] { YamlMap(r, parseYaml("a: 1\nb: 2\na: 3\n", "f.yaml"), "", {"a", "b"}); }) ==
-          "f.yaml:3: a: duplicate key (first on line 1)");
+    CHECK(errorOf([&] {
+              YamlMap(r, parseYaml("a: 1\nz: 2\n", "f.yaml"), "", {"a", "b"});
+          }) == "f.yaml:2: z: unknown key (expected one of: a, b)");
+    CHECK(errorOf([&] {
+              YamlMap(r, parseYaml("a: 1\nb: 2\na: 3\n", "f.yaml"), "", {"a", "b"});
+          }) == "f.yaml:3: a: duplicate key (first on line 1)");
     CHECK(errorOf([&] { YamlMap(r, parseYaml("- 1\n", "f.yaml"), "list", {"a"}); }) ==
           "f.yaml:1: list: expected a mapping, got a sequence");
     CHECK(errorOf([&] { YamlMap(r, parseYaml("[1]: 2\n", "f.yaml"), "", {"a"}); }) ==
@@ -62,8 +66,8 @@ TEST_CASE("YamlMap refuses unknown, repeated and missing keys at their lines", "
 
 TEST_CASE("YamlReader's scalars: unquoted numbers in range, plain or quoted names", "[yaml]") {
     const YamlReader r("f.yaml");
-    const YAML::Node n = parseYaml("i: 7\nq: \"7\"\nx: 0.25\nneg: -1\nbig: 2.5\ninf: .inf\nl: [a]\nt: !a b\ns: 'c'\n",
-                                   "f.yaml");
+    const YAML::Node n =
+        parseYaml("i: 7\nq: \"7\"\nx: 0.25\nneg: -1\nbig: 2.5\ninf: .inf\nl: [a]\nt: !a b\ns: 'c'\n", "f.yaml");
     CHECK(r.integer(n["i"], "i", 0, 10) == 7);
     CHECK(errorOf([&] { r.integer(n["i"], "i", 0, 5); }) == "f.yaml:1: i: must be between 0 and 5, got 7");
     CHECK(errorOf([&] { r.integer(n["q"], "q", 0, 10); }) == "f.yaml:2: q: expected an integer, got '7'");

@@ -221,8 +221,8 @@ TEST_CASE("the garden MDP is counted before it is allocated and refused above th
         CHECK(e.where().file == sc.sourceFile);
         CHECK(e.where().line == sc.gardenLine);
         CHECK(sc.gardenLine == 5);  // the garden: mapping starts at line 5 of garden.yaml (its first key)
-        CHECK_THAT(e.what(), Catch::Contains("the garden MDP would have 10460 states, " +
-                                             std::to_string(m.numRows()) + " choices and 280643 transitions"));
+        CHECK_THAT(e.what(), Catch::Contains("the garden MDP would have 10460 states, " + std::to_string(m.numRows()) +
+                                             " choices and 280643 transitions"));
     }
 }
 
