@@ -15,6 +15,7 @@ using poplar::planner::Label;
 using poplar::planner::RowId;
 using poplar::planner::SparseModel;
 using poplar::planner::StateId;
+using poplar::sim::Bird;
 using poplar::sim::Cell;
 using poplar::sim::GardenMdp;
 using poplar::sim::GardenState;
@@ -63,14 +64,16 @@ StateId idOf(const GardenMdp& g, const GardenState& s) {
 }
 
 GardenState gs(Cell bee, Cell bird, bool raining, int count, int battery) {
-    return GardenState{bee, bird, Weather{raining, count}, battery};
+    return GardenState{bee, {bird}, Weather{raining, count}, battery};
 }
 
 // ---------------------------------------------------------------------------------------------------------------
 // A deliberately simple, independent enumerator of the spec: recursive, map-based, recomputing everything.
 
-using BfState = std::tuple<int, int, int, int, bool, int, int>;  // bee x, y, bird x, y, raining, count, battery
-const BfState kBfTerminal{-1, -1, -1, -1, false, -1, -1};
+using BfCell = std::pair<int, int>;
+// bee, birds (in file order), raining, count, battery
+using BfState = std::tuple<BfCell, std::vector<BfCell>, bool, int, int>;
+const BfState kBfTerminal{{-1, -1}, {}, false, -1, -1};
 using BfDist = std::map<BfState, double>;
 
 struct BruteForce {
@@ -79,9 +82,16 @@ struct BruteForce {
     std::map<BfState, Label> labels;
 
     bool inGrid(int x, int y) const { return x >= 0 && x < sc.width && y >= 0 && y < sc.height; }
+    // The bee may be in a cell inside the grid that is no obstacle.
+    bool open(int x, int y) const {
+        for (Cell c : sc.obstacles)
+            if (c.x == x && c.y == y) return false;
+        return inGrid(x, y);
+    }
 
     // The bee's cell distribution for a move (dx, dy): each compass direction d gets p if it is the intended
-    // one, (1 - p) / 3 if it is perpendicular, 0 if opposite; staying gets (1 - p) / 3; walls keep the bee.
+    // one, (1 - p) / 3 if it is perpendicular, 0 if opposite; staying gets (1 - p) / 3; walls and obstacles keep
+    // the bee.
     std::map<std::pair<int, int>, double> beeMoves(int x, int y, int dx, int dy) const {
         std::map<std::pair<int, int>, double> out;
         if (dx == 0 && dy == 0) return {{{x, y}, 1.0}};
@@ -92,19 +102,36 @@ struct BruteForce {
                 p = sc.intended;
             else if (d[0] * dx + d[1] * dy == 0)
                 p = (1 - sc.intended) / 3;
-            const int nx = inGrid(x + d[0], y + d[1]) ? x + d[0] : x;
-            const int ny = inGrid(x + d[0], y + d[1]) ? y + d[1] : y;
+            const int nx = open(x + d[0], y + d[1]) ? x + d[0] : x;
+            const int ny = open(x + d[0], y + d[1]) ? y + d[1] : y;
             out[{nx, ny}] += p;
         }
         out[{x, y}] += (1 - sc.intended) / 3;
         return out;
     }
 
-    // The bird: uniform over the region cells at Manhattan distance <= 1.
-    std::vector<std::pair<int, int>> birdMoves(int x, int y) const {
-        std::vector<std::pair<int, int>> out;
-        for (Cell c : sc.birdRegion)
-            if (std::abs(c.x - x) + std::abs(c.y - y) <= 1) out.emplace_back(c.x, c.y);
+    // Bird b: uniform over its region's cells at Manhattan distance <= 1.
+    std::vector<BfCell> birdMoves(std::size_t b, BfCell at) const {
+        std::vector<BfCell> out;
+        for (Cell c : sc.birds[b].region)
+            if (std::abs(c.x - at.first) + std::abs(c.y - at.second) <= 1) out.emplace_back(c.x, c.y);
+        return out;
+    }
+
+    // All birds at once, each independently: every combination with the product of the birds' probabilities.
+    std::map<std::vector<BfCell>, double> allBirdMoves(const std::vector<BfCell>& birds) const {
+        std::map<std::vector<BfCell>, double> out{{{}, 1.0}};
+        for (std::size_t b = 0; b < birds.size(); ++b) {
+            std::map<std::vector<BfCell>, double> next;
+            const auto moves = birdMoves(b, birds[b]);
+            for (const auto& [prefix, p] : out)
+                for (const BfCell& m : moves) {
+                    std::vector<BfCell> longer = prefix;
+                    longer.push_back(m);
+                    next[longer] += p / double(moves.size());
+                }
+            out = next;
+        }
         return out;
     }
 
@@ -118,17 +145,19 @@ struct BruteForce {
     void explore(const BfState& s) {
         if (rows.count(s)) return;
         auto& actions = rows[s];
-        const auto [bx, by, fx, fy, raining, count, battery] = s;
+        const auto [bee, birds, raining, count, battery] = s;
+        const auto [bx, by] = bee;
         int flower = -1;
         for (std::size_t k = 0; k < sc.flowers.size(); ++k)
             for (Cell c : sc.flowers[k].cells)
                 if (c.x == bx && c.y == by) flower = int(k);
-        labels[s] = (!raining && !(bx == fx && by == fy) && flower >= 0) ? Label{1} << flower : 0;
+        const bool birdOnBee = std::find(birds.begin(), birds.end(), bee) != birds.end();
+        labels[s] = (!raining && !birdOnBee && flower >= 0) ? Label{1} << flower : 0;
 
         actions["stop"] = {{kBfTerminal, 1.0}};
         if (battery == 0) return;
         std::map<std::string, std::pair<int, int>> moves{{"T", {0, 0}}};
-        if (!(bx == fx && by == fy)) {
+        if (!birdOnBee) {
             moves["N"] = {0, 1};
             moves["S"] = {0, -1};
             moves["E"] = {1, 0};
@@ -136,12 +165,11 @@ struct BruteForce {
         }
         for (const auto& [name, d] : moves) {
             BfDist dist;
-            const auto birds = birdMoves(fx, fy);
-            for (const auto& [bee, pb] : beeMoves(bx, by, d.first, d.second))
-                for (const auto& bird : birds)
+            for (const auto& [to, pb] : beeMoves(bx, by, d.first, d.second))
+                for (const auto& [flock, pf] : allBirdMoves(birds))
                     for (const auto& [r, c, pw] : weatherMoves(raining, count)) {
-                        const double p = pb * pw / double(birds.size());
-                        if (p > 0) dist[{bee.first, bee.second, bird.first, bird.second, r, c, battery - 1}] += p;
+                        const double p = pb * pf * pw;
+                        if (p > 0) dist[{to, flock, r, c, battery - 1}] += p;
                     }
             actions[name] = dist;
         }
@@ -151,15 +179,21 @@ struct BruteForce {
     }
 };
 
+std::vector<BfCell> toBf(const std::vector<Cell>& cells) {
+    std::vector<BfCell> out;
+    for (Cell c : cells) out.emplace_back(c.x, c.y);
+    return out;
+}
+
 BfState toBf(const GardenState& s) {
-    return {s.bee.x, s.bee.y, s.bird.x, s.bird.y, s.weather.raining, s.weather.count, s.battery};
+    return {{s.bee.x, s.bee.y}, toBf(s.birds), s.weather.raining, s.weather.count, s.battery};
 }
 
 /// Compares the builder's MDP with the brute-force enumeration, state by state and row by row.
 void crossCheck(const Scenario& sc) {
     const GardenMdp g(sc);
     BruteForce bf{sc, {}, {}};
-    const BfState start{sc.beeStart.x, sc.beeStart.y, sc.birdStart.x, sc.birdStart.y, false, 0, sc.battery};
+    const BfState start{{sc.beeStart.x, sc.beeStart.y}, toBf(sc.birdStarts()), false, 0, sc.battery};
     bf.explore(start);
 
     const auto& mdp = g.mdp();
@@ -324,6 +358,56 @@ TEST_CASE("hand-checked garden transitions", "[garden]") {
             CHECK(t.at(idOf(g, gs({2, 0}, bird, false, 3, 9))) == Approx(0.4 / 3));
         }
     }
+    SECTION("two birds: each moves on its own, and either one hides the bee and the flower") {
+        const Scenario sc = scenario("tests/data/scenarios/small-two-birds.yaml");
+        const GardenMdp g(sc);
+        CHECK(g.mdp().stateName(0) == "bee(0,0) bird(2,2) bird(1,0) D0 b4");
+        // The start: the bee at (0, 0); the first bird at (2, 2) stays or goes to (2, 1) or (1, 2), 1/3 each; the
+        // second at (1, 0) stays or goes to (1, 1), 1/2 each; D0 -> R0 with 0.5. T: 3 x 2 x 2 successors of 1/12.
+        const auto t = row(g, 0, "T");
+        CHECK(t.size() == 12);
+        for (const auto& [id, p] : t) CHECK(p == Approx(1.0 / 12));
+        const GardenState both{{0, 0}, {{1, 2}, {1, 1}}, {true, 0}, 3};
+        CHECK(t.at(idOf(g, both)) == Approx(1.0 / 12));
+        // E takes the bee to (1, 0) under the second bird when it stays: there the bee hides, and the rose at
+        // (1, 0) is not seen; when only the first bird is elsewhere and the second moved on, it is.
+        const StateId under = idOf(g, GardenState{{1, 0}, {{2, 2}, {1, 0}}, {false, 1}, 3});
+        CHECK(actionsOf(g, under) == std::vector<std::string>{"T", "stop"});
+        CHECK(g.mdp().label(under) == 0);
+        const StateId seen = idOf(g, GardenState{{1, 0}, {{2, 1}, {1, 1}}, {false, 1}, 3});
+        CHECK(actionsOf(g, seen) == std::vector<std::string>{"N", "S", "E", "W", "T", "stop"});
+        CHECK(g.mdp().label(seen) == 1);
+        // find() wants one cell per bird, each in its own region.
+        CHECK_FALSE(g.find(GardenState{{1, 0}, {{2, 1}}, {false, 1}, 3}).has_value());
+        CHECK_FALSE(g.find(GardenState{{1, 0}, {{1, 1}, {2, 1}}, {false, 1}, 3}).has_value());
+    }
+    SECTION("obstacles: a move into one leaves the bee where it is, like a move off the grid") {
+        const GardenMdp g(scenario("tests/data/scenarios/small-obstacles.yaml"));
+        // Bee at (0, 0) moving N: (0, 1) with 0.6; E (perpendicular) to (1, 0) with 0.4 / 3; W off the grid and
+        // staying keep it at (0, 0): 0.8 / 3. From (0, 1), E runs into the obstacle (1, 1) and the N slip into
+        // (0, 2): the bee stays with 0.6 + 0.4 / 3 + 0.4 / 3 = 13 / 15 and reaches (0, 0) with the S slip, 2 / 15.
+        // The bird at (2, 0) stays or goes to (2, 1), 1/2 each; from D0 rain starts with 0.3.
+        const auto n = row(g, 0, "N");
+        CHECK(n.size() == 3 * 2 * 2);
+        CHECK(n.at(idOf(g, gs({0, 1}, {2, 1}, false, 1, 6))) == Approx(0.6 * 0.5 * 0.7));
+        CHECK(n.at(idOf(g, gs({1, 0}, {2, 0}, true, 0, 6))) == Approx(0.4 / 3 * 0.5 * 0.3));
+        CHECK(n.at(idOf(g, gs({0, 0}, {2, 0}, false, 1, 6))) == Approx(0.8 / 3 * 0.5 * 0.7));
+        const StateId up = idOf(g, gs({0, 1}, {2, 0}, false, 1, 6));
+        const auto blocked = row(g, up, "E");
+        double stays = 0, south = 0;
+        for (const auto& [t, p] : blocked) {
+            const Cell bee = g.state(t).bee;
+            CHECK((bee == Cell{0, 1} || bee == Cell{0, 0}));
+            (bee == Cell{0, 1} ? stays : south) += p;
+        }
+        CHECK(stays == Approx(13.0 / 15));
+        CHECK(south == Approx(2.0 / 15));
+        // No reachable state has the bee in an obstacle.
+        for (StateId s = 0; s + 1 < g.mdp().numStates(); ++s) {
+            REQUIRE(g.state(s).bee != Cell{1, 1});
+            REQUIRE(g.state(s).bee != Cell{0, 2});
+        }
+    }
     SECTION("D4 always turns to rain, R4 always back to dry; an empty battery only stops") {
         const GardenMdp g(scenario("scenarios/garden.yaml"));
         const auto& mdp = g.mdp();
@@ -346,6 +430,20 @@ TEST_CASE("garden MDP equals a brute-force enumeration of the spec", "[garden]")
     SECTION("deterministic garden") { crossCheck(scenario("scenarios/garden.yaml")); }
     SECTION("stochastic garden") { crossCheck(scenario("scenarios/garden-stochastic.yaml")); }
     SECTION("2 x 2 garden with long rain arrays") { crossCheck(scenario("tests/data/scenarios/small-2x2.yaml")); }
+    SECTION("3 x 3 garden with two birds") { crossCheck(scenario("tests/data/scenarios/small-two-birds.yaml")); }
+    SECTION("3 x 3 garden with two birds, deterministic bee, and without birds") {
+        Scenario sc = scenario("tests/data/scenarios/small-two-birds.yaml");
+        sc.intended = 1;
+        crossCheck(sc);
+        sc.birds.clear();
+        crossCheck(sc);
+    }
+    SECTION("3 x 3 garden with obstacles") { crossCheck(scenario("tests/data/scenarios/small-obstacles.yaml")); }
+    SECTION("3 x 3 garden with obstacles, deterministic bee") {
+        Scenario sc = scenario("tests/data/scenarios/small-obstacles.yaml");
+        sc.intended = 1;
+        crossCheck(sc);
+    }
     SECTION("2 x 2 garden, the bee never moves as intended") {
         Scenario sc = scenario("tests/data/scenarios/small-2x2.yaml");
         sc.intended = 0;
@@ -364,8 +462,8 @@ TEST_CASE("garden MDP edge cases", "[garden]") {
     SECTION("one step of battery on a 1 x 1 garden: the bee starts hidden") {
         sc.width = sc.height = 1;
         sc.flowers = {{"rose", {{0, 0}}}};
-        sc.beeStart = sc.birdStart = {0, 0};
-        sc.birdRegion = {{0, 0}};
+        sc.beeStart = {0, 0};
+        sc.birds = {{{0, 0}, {{0, 0}}}};
         sc.battery = 1;
         sc.rainStart = {0.5};
         const GardenMdp g(sc);
@@ -375,11 +473,18 @@ TEST_CASE("garden MDP edge cases", "[garden]") {
         CHECK(g.mdp().numStates() == 4);
         CHECK(countTransitions(g.mdp().model()) == 2 + 1 + 1 + 1);
     }
+    SECTION("every bird multiplies the dense index by its region's size") {
+        sc.battery = 1000;  // 4 cells x 2 region cells x 10 weather values x 1001 battery levels: 80,080 keys
+        CHECK(GardenMdp(sc).mdp().numStates() > 1);
+        const Bird wide{{0, 0}, {{0, 0}, {1, 0}, {0, 1}, {1, 1}}};
+        for (int birds = 1; birds < 8; ++birds) sc.birds.push_back(wide);  // x 4^7 = 16,384: 1.3e9 keys
+        CHECK_THROWS_AS(GardenMdp(sc), poplar::base::LimitError);
+    }
     SECTION("a state space too large for the dense index is a LimitError") {
         sc.width = sc.height = 64;
-        sc.birdRegion.clear();
+        sc.birds[0].region.clear();
         for (int x = 0; x < 64; ++x)
-            for (int y = 0; y < 64; ++y) sc.birdRegion.push_back({x, y});
+            for (int y = 0; y < 64; ++y) sc.birds[0].region.push_back({x, y});
         sc.battery = 1000;
         CHECK_THROWS_AS(GardenMdp(sc), poplar::base::LimitError);
     }

@@ -45,12 +45,14 @@ bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == st
 /// Everything of two snapshots, positions and times bit for bit (a velocity zero may differ in sign only, see
 /// docs/simulator.md, so velocities compare by value).
 bool sameSnapshot(const Snapshot& a, const Snapshot& b) {
-    return sameBits(a.bee.x, b.bee.x) && sameBits(a.bee.y, b.bee.y) && sameBits(a.bird.x, b.bird.x) &&
-           sameBits(a.bird.y, b.bird.y) && a.beeVelocity == b.beeVelocity && sameBits(a.time, b.time) &&
-           a.beeRadius == b.beeRadius && a.birdRadius == b.birdRadius && a.cellSize == b.cellSize &&
-           a.width == b.width && a.height == b.height && a.step == b.step && a.battery == b.battery &&
-           a.raining == b.raining && a.pdfaState == b.pdfaState && a.className == b.className &&
-           a.actionName == b.actionName && a.hidden == b.hidden;
+    bool birds = a.birds.size() == b.birds.size();
+    for (std::size_t k = 0; birds && k < a.birds.size(); ++k)
+        birds = sameBits(a.birds[k].x, b.birds[k].x) && sameBits(a.birds[k].y, b.birds[k].y);
+    return sameBits(a.bee.x, b.bee.x) && sameBits(a.bee.y, b.bee.y) && birds && a.beeVelocity == b.beeVelocity &&
+           sameBits(a.time, b.time) && a.beeRadius == b.beeRadius && a.birdRadius == b.birdRadius &&
+           a.cellSize == b.cellSize && a.width == b.width && a.height == b.height && a.step == b.step &&
+           a.battery == b.battery && a.raining == b.raining && a.pdfaState == b.pdfaState &&
+           a.className == b.className && a.actionName == b.actionName && a.hidden == b.hidden;
 }
 
 /// The garden part of a trajectory; an empty one for a trajectory of the model engine.
@@ -160,7 +162,7 @@ TEST_CASE("Physics rollouts follow the garden's rules step by step", "[rollout]"
             broken += t.actions.size() != n || t.productStates.size() != n || t.labels.size() != n || r.steps != n;
             broken += g->product.model.actionNames()[t.actions.back()] != "stop";
             broken += !(tr.states.front() ==
-                        GardenState{g->scenario.beeStart, g->scenario.birdStart, {}, g->scenario.battery});
+                        GardenState{g->scenario.beeStart, g->scenario.birdStarts(), {}, g->scenario.battery});
             std::uint32_t q = g->pdfa.initial();
             for (std::size_t k = 0; k < n; ++k) {
                 const GardenState& st = tr.states[k];
@@ -174,9 +176,10 @@ TEST_CASE("Physics rollouts follow the garden's rules step by step", "[rollout]"
                 if (k + 1 == n) continue;
                 const GardenState& next = tr.states[k + 1];
                 broken += next.battery != st.battery - 1;
-                // The bird moves to a region cell at distance at most 1.
-                broken += !g->scenario.inBirdRegion(next.bird) ||
-                          std::abs(next.bird.x - st.bird.x) + std::abs(next.bird.y - st.bird.y) > 1;
+                // Each bird moves to a cell of its region at distance at most 1.
+                for (std::size_t b = 0; b < next.birds.size(); ++b)
+                    broken += !g->scenario.birds[b].roams(next.birds[b]) ||
+                              std::abs(next.birds[b].x - st.birds[b].x) + std::abs(next.birds[b].y - st.birds[b].y) > 1;
                 // The bee reaches the intended cell (the cell itself for T or a move into a wall) unless the
                 // actuation turned it: never with intended = 1, sometimes with 0.7.
                 const std::string& a = g->product.model.actionNames()[t.actions[k]];
@@ -186,8 +189,7 @@ TEST_CASE("Physics rollouts follow the garden's rules step by step", "[rollout]"
                                             : a == "W" ? poplar::sim::Move::West
                                                        : poplar::sim::Move::Stay;
                 poplar::sim::Cell target = poplar::sim::neighbour(st.bee, m);
-                if (target.x < 0 || target.x >= g->scenario.width || target.y < 0 || target.y >= g->scenario.height)
-                    target = st.bee;
+                if (!g->scenario.isOpen(target)) target = st.bee;
                 moves += m != poplar::sim::Move::Stay;
                 deviations += !(next.bee == target);
                 broken += m == poplar::sim::Move::Stay && !(next.bee == st.bee);

@@ -77,8 +77,10 @@ TEST_CASE("the shipped garden scenarios hold the spec's garden", "[scenario]") {
     CHECK(s.beeStart == Cell{0, 0});
     CHECK(s.battery == 12);
     CHECK(s.intended == 1.0);
-    CHECK(s.birdStart == Cell{3, 1});
-    CHECK(s.birdRegion == cells({{2, 0}, {3, 0}, {4, 0}, {2, 1}, {3, 1}, {4, 1}}));
+    REQUIRE(s.birds.size() == 1);
+    CHECK(s.birds[0].start == Cell{3, 1});
+    CHECK(s.birds[0].region == cells({{2, 0}, {3, 0}, {4, 0}, {2, 1}, {3, 1}, {4, 1}}));
+    CHECK(s.birdStarts() == cells({{3, 1}}));
     CHECK(s.rainStart == std::vector<double>{0.2, 0.4, 0.6, 0.8, 1.0});
     CHECK(s.rainStop == std::vector<double>{0.2, 0.4, 0.6, 0.8, 1.0});
     // Resolved against the scenario's folder.
@@ -91,7 +93,7 @@ TEST_CASE("the shipped garden scenarios hold the spec's garden", "[scenario]") {
     CHECK(st.intended == 0.7);
     CHECK(st.simIntended() == 0.7);
     CHECK(st.preferences == s.preferences);
-    CHECK(st.birdRegion == s.birdRegion);
+    CHECK(st.birds[0].region == s.birds[0].region);
 }
 
 TEST_CASE("flowerAt and inBirdRegion answer per cell", "[scenario]") {
@@ -151,6 +153,65 @@ TEST_CASE("optional keys take their defaults", "[scenario]") {
     CHECK(u.flowerAt({4, 3}) == -1);
 }
 
+TEST_CASE("obstacles are read and may not cover a flower, the bee's start or a bird's region", "[scenario]") {
+    const auto withObstacles = [](const std::string& list) { return withLine(4, "  height: 4\n  obstacles: " + list); };
+    const Scenario s = parseScenario(withObstacles("[[2, 2], [0, 3]]"), "x.yaml");
+    CHECK(s.obstacles == cells({{2, 2}, {0, 3}}));
+    CHECK(s.isObstacle({0, 3}));
+    CHECK_FALSE(s.isObstacle({0, 2}));
+    CHECK(s.isOpen({0, 2}));
+    CHECK_FALSE(s.isOpen({2, 2}));
+    CHECK_FALSE(s.isOpen({5, 0}));  // outside the grid
+    CHECK(parseScenario(withLine(0, ""), "x.yaml").obstacles.empty());
+    CHECK(parseScenario(withObstacles("[]"), "x.yaml").obstacles.empty());
+
+    CHECK(errorOf(withObstacles("[[2, 2], [4, 3]]")) ==
+          "dir/bad.yaml:5: garden.obstacles[1]: cell (4, 3) is an obstacle but has flower 'tulip'");
+    CHECK(errorOf(withObstacles("[[0, 0]]")) ==
+          "dir/bad.yaml:5: garden.obstacles[0]: cell (0, 0) is an obstacle but is the bee's start");
+    CHECK(errorOf(withObstacles("[[1, 3], [2, 1]]")) ==
+          "dir/bad.yaml:5: garden.obstacles[1]: cell (2, 1) is an obstacle but is in a bird's region");
+    CHECK(errorOf(withObstacles("[[1, 3], [1, 3]]")) ==
+          "dir/bad.yaml:5: garden.obstacles[1]: cell (1, 3) is listed twice");
+    CHECK(errorOf(withObstacles("[[5, 3]]")) ==
+          "dir/bad.yaml:5: garden.obstacles[0]: cell (5, 3) is outside the 5 x 4 grid");
+    CHECK(errorOf(withObstacles("3")) ==
+          "dir/bad.yaml:5: garden.obstacles: expected a list of cells [[x, y], ...], got '3'");
+}
+
+TEST_CASE("birds: a list of birds, each with its start and region; bird is one of them", "[scenario]") {
+    const Scenario s = parseScenario(
+        withLine(9, "birds:\n  - {start: [3, 1], region: [[3, 1], [2, 1]]}\n  - {start: [0, 3], region: [[0, 3]]}"),
+        "x.yaml");
+    REQUIRE(s.birds.size() == 2);
+    CHECK(s.birds[0].start == Cell{3, 1});
+    CHECK(s.birds[0].region == cells({{3, 1}, {2, 1}}));
+    CHECK(s.birds[1].start == Cell{0, 3});
+    CHECK(s.birds[1].roams({0, 3}));
+    CHECK_FALSE(s.birds[1].roams({3, 1}));
+    CHECK(s.inBirdRegion({0, 3}));
+    CHECK(s.inBirdRegion({2, 1}));
+    CHECK_FALSE(s.inBirdRegion({1, 1}));
+    CHECK(s.birdStarts() == cells({{3, 1}, {0, 3}}));
+    CHECK(parseScenario(withLine(9, "birds: []"), "x.yaml").birds.empty());  // a garden without birds
+
+    CHECK(
+        errorOf(withLine(9, "birds:\n  - {start: [3, 1], region: [[3, 1]]}\n  - {start: [0, 3], region: [[0, 2]]}")) ==
+        "dir/bad.yaml:11: birds[1].start: the bird's start (0, 3) is not in birds[1].region");
+    CHECK(errorOf(withLine(9, "birds: [{start: [3, 1], region: [[3, 1]], speed: 1}]")) ==
+          "dir/bad.yaml:9: birds[0].speed: unknown key (expected one of: start, region)");
+    CHECK(errorOf(withLine(9, "birds: [{start: [3, 1]}]")) == "dir/bad.yaml:9: birds[0].region: missing required key");
+    CHECK(errorOf(withLine(9, "birds: {start: [3, 1]}")) ==
+          "dir/bad.yaml:9: birds: expected a list of birds [{start: [x, y], region: [[x, y], ...]}, ...], got a "
+          "mapping");
+    CHECK(errorOf(withLine(9, "bird: {start: [3, 1], region: [[3, 1]]}\nbirds: []")) ==
+          "dir/bad.yaml:10: birds: give either bird (one bird) or birds (a list of birds), not both");
+    CHECK(errorOf(withLine(9, "#")) == "dir/bad.yaml:1: bird: missing required key");
+    std::string nine = "birds:";
+    for (int k = 0; k < 9; ++k) nine += "\n  - {start: [3, 1], region: [[3, 1]]}";
+    CHECK(errorOf(withLine(9, nine)) == "dir/bad.yaml:10: birds: at most 8 birds");
+}
+
 TEST_CASE("scenario errors name the file, the line and the key", "[scenario]") {
     CHECK_THAT(errorOf(withLine(0, "colour: red")),
                Catch::StartsWith("dir/bad.yaml:11: colour: unknown key (expected one of: name, garden, bee"));
@@ -173,7 +234,7 @@ TEST_CASE("scenario errors name the file, the line and the key", "[scenario]") {
     CHECK(errorOf(withLine(8, "bee: {start: [0, 0], battery: 12")).rfind("dir/bad.yaml:9: YAML syntax error", 0) == 0);
     CHECK(errorOf(withLine(8, "bee: {start: [0, 0]}")) == "dir/bad.yaml:8: bee.battery: missing required key");
     CHECK(errorOf(withLine(3, "  wide: 5")) ==
-          "dir/bad.yaml:3: garden.wide: unknown key (expected one of: width, height, flowers)");
+          "dir/bad.yaml:3: garden.wide: unknown key (expected one of: width, height, flowers, obstacles)");
 }
 
 TEST_CASE("scenario values are range-checked", "[scenario]") {

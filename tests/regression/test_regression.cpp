@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
-#include <unordered_map>
 
 #include "poplar/base/errors.h"
 #include "poplar/garden/garden.h"
@@ -144,31 +144,39 @@ class GardenExpectimax {
         : s_(s), w_(std::move(weights)), sets_(std::move(sets)) {}
 
     Result solveFromStart() {
-        const int q = nextQ(0, label(s_.beeStart, s_.birdStart, false));
-        return solve({s_.beeStart.x, s_.beeStart.y, s_.birdStart.x, s_.birdStart.y, 0, 0, s_.battery, q});
+        State x{s_.beeStart.x, s_.beeStart.y, {}, 0, 0, s_.battery, 0};
+        for (const sim::Bird& b : s_.birds) x.birds.push_back({b.start.x, b.start.y});
+        x.q = nextQ(0, label(x.bx, x.by, x.birds, false));
+        return solve(x);
     }
 
   private:
     struct State {
-        int bx, by, cx, cy;  // bee, bird
+        int bx, by;                             // bee
+        std::vector<std::array<int, 2>> birds;  // one cell per bird
         int raining, count, battery, q;
-        std::uint64_t key() const {  // cells < 64, counters and battery < 1024, q < 8: 48 bits
-            std::uint64_t k = 0;
-            for (auto [v, bits] :
-                 {std::pair{bx, 6}, {by, 6}, {cx, 6}, {cy, 6}, {raining, 1}, {count, 10}, {battery, 10}, {q, 3}})
-                k = (k << bits) | static_cast<std::uint64_t>(v);
+        std::vector<int> key() const {
+            std::vector<int> k{bx, by, raining, count, battery, q};
+            for (const auto& b : birds) k.insert(k.end(), b.begin(), b.end());
             return k;
         }
     };
 
-    Flower label(sim::Cell bee, sim::Cell bird, bool raining) const {
-        if (raining || bee == bird) return kNone;
+    Flower label(int bx, int by, const std::vector<std::array<int, 2>>& birds, bool raining) const {
+        const bool hidden = std::find(birds.begin(), birds.end(), std::array<int, 2>{bx, by}) != birds.end();
+        if (raining || hidden) return kNone;
         for (const sim::FlowerKind& kind : s_.flowers)
             for (const sim::Cell& c : kind.cells)
-                if (c == bee) return kind.name == "tulip" ? kTulip : kind.name == "daisy" ? kDaisy : kOrchid;
+                if (c == sim::Cell{bx, by})
+                    return kind.name == "tulip" ? kTulip : kind.name == "daisy" ? kDaisy : kOrchid;
         return kNone;
     }
-    bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < s_.width && y < s_.height; }
+    // The bee may enter (x, y): inside the grid and no obstacle.
+    bool open(int x, int y) const {
+        const bool obstacle =
+            std::find(s_.obstacles.begin(), s_.obstacles.end(), sim::Cell{x, y}) != s_.obstacles.end();
+        return x >= 0 && y >= 0 && x < s_.width && y < s_.height && !obstacle;
+    }
 
     double reward(int cls) const {
         double r = 0;
@@ -177,13 +185,15 @@ class GardenExpectimax {
     }
 
     Result solve(const State& x) {
-        if (const auto it = memo_.find(x.key()); it != memo_.end()) return it->second;
+        const std::vector<int> key = x.key();
+        if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
         Result stop;
         stop.classes[classOfQ(x.q)] = 1;
         stop.value = reward(classOfQ(x.q));
         std::vector<Result> options;  // in row order; stop last
         if (x.battery > 0) {
-            const bool hidden = x.bx == x.cx && x.by == x.cy;
+            const bool hidden =
+                std::find(x.birds.begin(), x.birds.end(), std::array<int, 2>{x.bx, x.by}) != x.birds.end();
             static constexpr int kDx[5] = {0, 0, 1, -1, 0}, kDy[5] = {1, -1, 0, 0, 0};  // N S E W T
             for (int a = hidden ? 4 : 0; a < 5; ++a) options.push_back(step(x, kDx[a], kDy[a], a == 4));
         }
@@ -196,13 +206,33 @@ class GardenExpectimax {
                 chosen = r;
                 break;
             }
-        memo_.emplace(x.key(), chosen);
+        memo_.emplace(key, chosen);
         return chosen;
+    }
+
+    /// Every joint move of the birds: each stays or moves to a 4-neighbour in its region, uniformly.
+    std::vector<std::pair<std::vector<std::array<int, 2>>, double>> flock(const State& x) const {
+        std::vector<std::pair<std::vector<std::array<int, 2>>, double>> out{{{}, 1.0}};
+        for (std::size_t b = 0; b < x.birds.size(); ++b) {
+            const auto [cx, cy] = x.birds[b];
+            std::vector<std::array<int, 2>> moves{{cx, cy}};
+            for (auto [mx, my] : {std::pair{0, 1}, std::pair{0, -1}, std::pair{1, 0}, std::pair{-1, 0}})
+                if (s_.birds[b].roams({cx + mx, cy + my})) moves.push_back({cx + mx, cy + my});
+            std::vector<std::pair<std::vector<std::array<int, 2>>, double>> next;
+            for (const auto& [prefix, p] : out)
+                for (const auto& m : moves) {
+                    next.push_back({prefix, p / static_cast<double>(moves.size())});
+                    next.back().first.push_back(m);
+                }
+            out = std::move(next);
+        }
+        return out;
     }
 
     /// The expected result of one move (dx, dy), or of staying.
     Result step(const State& x, int dx, int dy, bool stay) {
-        // Bee: intended with p, each perpendicular and staying with (1 - p) / 3, off the grid = stay.
+        // Bee: intended with p, each perpendicular and staying with (1 - p) / 3, off the grid or into an obstacle
+        // = stay.
         std::vector<std::pair<std::array<int, 2>, double>> bee;
         if (stay) {
             bee.push_back({{x.bx, x.by}, 1.0});
@@ -210,14 +240,10 @@ class GardenExpectimax {
             const double p = s_.intended, q = (1 - p) / 3;
             for (auto [mx, my, pr] :
                  {std::tuple{dx, dy, p}, std::tuple{dy, dx, q}, std::tuple{-dy, -dx, q}, std::tuple{0, 0, q}}) {
-                const bool ok = inside(x.bx + mx, x.by + my);
+                const bool ok = open(x.bx + mx, x.by + my);
                 bee.push_back({{ok ? x.bx + mx : x.bx, ok ? x.by + my : x.by}, pr});
             }
         }
-        // Bird: uniform over staying and its 4-neighbours inside the region.
-        std::vector<std::array<int, 2>> bird{{x.cx, x.cy}};
-        for (auto [mx, my] : {std::pair{0, 1}, std::pair{0, -1}, std::pair{1, 0}, std::pair{-1, 0}})
-            if (s_.inBirdRegion({x.cx + mx, x.cy + my})) bird.push_back({x.cx + mx, x.cy + my});
         // Weather: Dk -> R0 with start[k], else D(k+1); Rj -> D0 with stop[j], else R(j+1); saturating counters.
         const std::vector<double>& change = x.raining ? s_.rainStop : s_.rainStart;
         const int last = static_cast<int>(change.size()) - 1;
@@ -226,12 +252,12 @@ class GardenExpectimax {
 
         Result out;
         for (const auto& [b, pb] : bee)
-            for (const auto& c : bird)
+            for (const auto& [birds, pf] : flock(x))
                 for (const auto& [wt, pw] : weather) {
-                    const double pr = pb * pw / static_cast<double>(bird.size());
+                    const double pr = pb * pw * pf;
                     if (pr == 0) continue;
-                    const Flower f = label({b[0], b[1]}, {c[0], c[1]}, wt[0] == 1);
-                    const Result r = solve({b[0], b[1], c[0], c[1], wt[0], wt[1], x.battery - 1, nextQ(x.q, f)});
+                    const Flower f = label(b[0], b[1], birds, wt[0] == 1);
+                    const Result r = solve({b[0], b[1], birds, wt[0], wt[1], x.battery - 1, nextQ(x.q, f)});
                     out.value += pr * r.value;
                     for (int k = 0; k < 4; ++k) out.classes[k] += pr * r.classes[k];
                 }
@@ -241,7 +267,7 @@ class GardenExpectimax {
     const sim::Scenario& s_;
     std::vector<double> w_;
     ObjectiveSets sets_;
-    std::unordered_map<std::uint64_t, Result> memo_;
+    std::map<std::vector<int>, Result> memo_;
 };
 
 }  // namespace

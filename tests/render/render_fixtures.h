@@ -19,7 +19,7 @@ inline sim::Snapshot snapshotAt(const sim::Scenario& scenario, sim::Cell bee, si
     sim::Snapshot s;
     const double size = scenario.sim.cellSize;
     s.bee = {(bee.x + 0.5) * size, (bee.y + 0.5) * size};
-    s.bird = {(bird.x + 0.5) * size, (bird.y + 0.5) * size};
+    s.birds = {{(bird.x + 0.5) * size, (bird.y + 0.5) * size}};
     s.beeRadius = 0.15 * size;
     s.birdRadius = 0.25 * size;
     s.cellSize = size;

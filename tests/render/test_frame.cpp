@@ -1,6 +1,7 @@
 // Pixel probes on rendered garden frames built from hand-made snapshots.
 
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -69,12 +70,26 @@ double overlap(const std::vector<bool>& a, const std::vector<bool>& b) {
     return either == 0 ? 1.0 : static_cast<double>(both) / either;
 }
 
+/// Mean colour over the interior of a cell (a border of a quarter cell left out).
+std::array<double, 3> meanColour(const Image& image, const render::FrameLayout& layout, int heightCells, sim::Cell c) {
+    const int n = layout.cellPixels;
+    const int x0 = layout.grid.x + c.x * n + n / 4, y0 = layout.grid.y + (heightCells - 1 - c.y) * n + n / 4;
+    std::array<double, 3> sum{};
+    for (int y = y0; y < y0 + n / 2; ++y)
+        for (int x = x0; x < x0 + n / 2; ++x) {
+            const Rgb p = image.at(x, y);
+            sum[0] += p.r, sum[1] += p.g, sum[2] += p.b;
+        }
+    for (double& v : sum) v /= (n / 2) * (n / 2);
+    return sum;
+}
+
 }  // namespace
 
 TEST_CASE("each flower kind is drawn in its own colour at its cells' centres", "[render][frame]") {
     const sim::Scenario scenario = gardenScenario();
     const render::FrameRenderer renderer(scenario, gardenOptions());
-    const sim::Snapshot snap = snapshotAt(scenario, scenario.beeStart, scenario.birdStart, 0);
+    const sim::Snapshot snap = snapshotAt(scenario, scenario.beeStart, scenario.birds[0].start, 0);
     const Image frame = renderer.draw({&snap, 1});
     REQUIRE(frame.width == 1280);
     REQUIRE(frame.height == 720);
@@ -102,11 +117,61 @@ TEST_CASE("each flower kind is drawn in its own colour at its cells' centres", "
     CHECK(frame.at(gx, gy) == style.cellOdd);
 }
 
+TEST_CASE("obstacle cells are drawn as a dark green hedge, and only they", "[render][frame]") {
+    sim::Scenario scenario = gardenScenario();
+    scenario.obstacles = {{2, 2}, {3, 2}};
+    const render::FrameRenderer renderer(scenario, gardenOptions());
+    const sim::Snapshot snap = snapshotAt(scenario, scenario.beeStart, scenario.birds[0].start, 0);
+    const Image frame = renderer.draw({&snap, 1});
+    const render::Style& style = renderer.options().style;
+    const Rgb grass = style.cellEven;  // (2, 2) has x + y even
+    for (const sim::Cell c : scenario.obstacles) {
+        const auto [r, g, b] = meanColour(frame, renderer.layout(), scenario.height, c);
+        CAPTURE(c.x, c.y, r, g, b);
+        CHECK(r + g + b < 0.8 * (grass.r + grass.g + grass.b));  // darker than grass
+        CHECK(g > r + 20);
+        CHECK(g > b + 20);
+    }
+    // The cell next to the hedge is plain grass, and without obstacles (2, 2) is too.
+    const auto [ox, oy] = cellCentrePixel(renderer.layout(), scenario.height, {1, 2});
+    CHECK(frame.at(ox, oy) == style.cellOdd);
+    const render::FrameRenderer open(gardenScenario(), gardenOptions());
+    const auto [gx, gy] = cellCentrePixel(open.layout(), scenario.height, {2, 2});
+    CHECK(open.draw({&snap, 1}).at(gx, gy) == grass);
+}
+
+TEST_CASE("every bird is drawn in its cell, and the hiding marker sits on the one in the bee's cell",
+          "[render][frame]") {
+    sim::Scenario scenario = gardenScenario();
+    scenario.birds.push_back({{1, 3}, {{1, 3}, {2, 3}}});
+    const render::FrameRenderer renderer(scenario, gardenOptions());
+    const render::Style& style = renderer.options().style;
+    sim::Snapshot s = snapshotAt(scenario, {2, 3}, scenario.birds[0].start, 1);
+    s.birds.push_back({2.5, 3.5});  // the second bird in the bee's cell (2, 3)
+    const auto birdPixels = [&](const Image& frame, sim::Cell c) {
+        const std::vector<bool> mask = cellMask(frame, renderer.layout(), scenario.height, c, style.bird);
+        return std::count(mask.begin(), mask.end(), true);
+    };
+    const Image frame = renderer.draw({&s, 1});
+    CHECK(birdPixels(frame, {3, 1}) > 100);
+    CHECK(birdPixels(frame, {2, 3}) > 100);
+    CHECK(birdPixels(frame, {1, 3}) == 0);
+    // Hiding: the marker's ring round the second bird, in (2, 3), and not round the first one, in (3, 1).
+    s.hidden = true;
+    const Image hidden = renderer.draw({&s, 1});
+    const auto hiding = [&](sim::Cell c) {
+        const std::vector<bool> mask = cellMask(hidden, renderer.layout(), scenario.height, c, style.hiding);
+        return std::count(mask.begin(), mask.end(), true);
+    };
+    CHECK(hiding({2, 3}) > 100);
+    CHECK(hiding({3, 1}) == 0);
+}
+
 TEST_CASE("frame 0 shows the bee at its start cell", "[render][frame]") {
     const sim::Scenario scenario = gardenScenario();
     const render::FrameRenderer renderer(scenario, gardenOptions());
     const render::Style& style = renderer.options().style;
-    const sim::Snapshot start = snapshotAt(scenario, scenario.beeStart, scenario.birdStart, 0);
+    const sim::Snapshot start = snapshotAt(scenario, scenario.beeStart, scenario.birds[0].start, 0);
     const Image frame0 = renderer.draw({&start, 1});
     const auto [bx, by] = cellCentrePixel(renderer.layout(), scenario.height, scenario.beeStart);
     CHECK(frame0.at(bx, by) == style.bee);
@@ -114,7 +179,7 @@ TEST_CASE("frame 0 shows the bee at its start cell", "[render][frame]") {
     CHECK(frame0.at(ox, oy) == style.cellEven);
 
     // Moved to (1, 3): the bee is there and its start cell is grass again ((0, 0) has x + y even).
-    const sim::Snapshot later = snapshotAt(scenario, {1, 3}, scenario.birdStart, 4);
+    const sim::Snapshot later = snapshotAt(scenario, {1, 3}, scenario.birds[0].start, 4);
     const Image frame = renderer.draw({&later, 1});
     CHECK(frame.at(ox, oy) == style.bee);
     CHECK(frame.at(bx, by) == style.cellEven);
@@ -127,13 +192,13 @@ TEST_CASE("the rain overlay appears exactly in rainy steps", "[render][frame]") 
     std::vector<sim::Snapshot> history;
     const sim::Cell probe{2, 3};  // no flower, not in the bird's region, the bee stays at (0, 0)
     const double dry = [&] {
-        const sim::Snapshot s = snapshotAt(scenario, scenario.beeStart, scenario.birdStart, 0);
+        const sim::Snapshot s = snapshotAt(scenario, scenario.beeStart, scenario.birds[0].start, 0);
         return blueExcess(renderer.draw({&s, 1}), renderer.layout(), scenario.height, probe);
     }();
     const render::Style& style = renderer.options().style;
     CHECK(dry == Approx(static_cast<double>(style.cellOdd.b) - style.cellOdd.g));
     for (std::size_t k = 0; k < raining.size(); ++k) {
-        sim::Snapshot s = snapshotAt(scenario, scenario.beeStart, scenario.birdStart, static_cast<int>(k));
+        sim::Snapshot s = snapshotAt(scenario, scenario.beeStart, scenario.birds[0].start, static_cast<int>(k));
         s.raining = raining[k];
         history.push_back(s);
         const Image frame = renderer.draw(history);
@@ -160,7 +225,7 @@ TEST_CASE("the HUD colours the current outcome class", "[render][frame]") {
     const sim::Scenario scenario = gardenScenario();
     const render::FrameRenderer renderer(scenario, gardenOptions());
     const render::Style& style = renderer.options().style;
-    sim::Snapshot s = snapshotAt(scenario, scenario.beeStart, scenario.birdStart, 2);
+    sim::Snapshot s = snapshotAt(scenario, scenario.beeStart, scenario.birds[0].start, 2);
     for (std::size_t current = 0; current < 4; ++current) {
         s.className = renderer.options().classNames[current];
         const Image frame = renderer.draw({&s, 1});
@@ -182,7 +247,7 @@ TEST_CASE("the bee's trail follows its recent path and fades", "[render][frame]"
     // The bee flies east from (0, 0) to (2, 0) at constant speed over two seconds, 30 snapshots a second.
     std::vector<sim::Snapshot> history;
     for (int k = 0; k <= 60; ++k) {
-        sim::Snapshot s = snapshotAt(scenario, scenario.beeStart, scenario.birdStart, k / 30);
+        sim::Snapshot s = snapshotAt(scenario, scenario.beeStart, scenario.birds[0].start, k / 30);
         s.bee = {0.5 + k / 30.0, 0.5};
         s.beeVelocity = {1.0, 0};
         s.time = k / 30.0;
@@ -207,7 +272,7 @@ TEST_CASE("the bee's trail follows its recent path and fades", "[render][frame]"
 TEST_CASE("the summary card differs from the last frame and the renderer rejects tiny frames", "[render][frame]") {
     const sim::Scenario scenario = gardenScenario();
     const render::FrameRenderer renderer(scenario, gardenOptions());
-    sim::Snapshot s = snapshotAt(scenario, {4, 3}, scenario.birdStart, 9);
+    sim::Snapshot s = snapshotAt(scenario, {4, 3}, scenario.birds[0].start, 9);
     s.className = "p1";
     const Image last = renderer.draw({&s, 1});
     const render::OutcomeCard summary{"p1", 0.842, 9, {"seed 1, rollout 3"}};

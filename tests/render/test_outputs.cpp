@@ -53,7 +53,7 @@ Decoded decode(const std::filesystem::path& path) {
 std::vector<sim::Snapshot> flight(const sim::Scenario& scenario) {
     std::vector<sim::Snapshot> out;
     for (int k = 0; k <= 60; ++k) {
-        sim::Snapshot s = test::snapshotAt(scenario, scenario.beeStart, scenario.birdStart, k / 30);
+        sim::Snapshot s = test::snapshotAt(scenario, scenario.beeStart, scenario.birds[0].start, k / 30);
         s.bee = {0.5 + k / 30.0, 0.5};
         s.beeVelocity = {1.0, 0};
         s.time = k / 30.0;

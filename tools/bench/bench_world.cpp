@@ -20,12 +20,12 @@ using poplar::sim::Move;
 
 constexpr int kDecisionsPerRollout = 12;
 
-// A uniformly random move of the bird: stay or a 4-neighbour inside its region (the spec's bird).
+// A uniformly random move of the (only) bird: stay or a 4-neighbour inside its region (the spec's bird).
 Cell birdMove(const poplar::sim::Scenario& scenario, Cell bird, CounterRng& rng) {
     std::vector<Cell> options{bird};
     for (Move m : {Move::North, Move::South, Move::East, Move::West}) {
         const Cell c = poplar::sim::neighbour(bird, m);
-        if (scenario.inBirdRegion(c)) options.push_back(c);
+        if (scenario.birds[0].roams(c)) options.push_back(c);
     }
     return options[rng.below(options.size())];
 }
@@ -41,8 +41,8 @@ void stepWorld(benchmark::State& state) {
         if (physicsStep % perDecision == 0) {
             const bool newRollout = physicsStep % (perDecision * kDecisionsPerRollout) == 0;
             for (int s = 0; s < slots; ++s) {
-                if (newRollout) world.resetSlot(s, scenario.beeStart, scenario.birdStart);
-                world.command(s, static_cast<Move>(rng.below(5)), birdMove(scenario, world.birdCell(s), rng));
+                if (newRollout) world.resetSlot(s, scenario.beeStart, scenario.birdStarts());
+                world.command(s, static_cast<Move>(rng.below(5)), {birdMove(scenario, world.birdCell(s, 0), rng)});
             }
         }
         world.step();

@@ -24,13 +24,13 @@ constexpr std::array<const char*, 6> kActionNames{"N", "S", "E", "W", "T", "stop
 constexpr std::array<int, 4> kDx{0, 0, 1, -1};  // per move action N, S, E, W
 constexpr std::array<int, 4> kDy{1, -1, 0, 0};
 
-/// The actions available in s: only stop on an empty battery, hide (T) or stop under the bird, else all six.
+/// The actions available in s: only stop on an empty battery, hide (T) or stop under a bird, else all six.
 std::span<const Action> actionsOf(const GardenState& s) {
     static constexpr Action kAll[] = {kNorth, kSouth, kEast, kWest, kStay, kStop};
     static constexpr Action kHide[] = {kStay, kStop};
     static constexpr Action kLand[] = {kStop};
     if (s.battery == 0) return kLand;
-    if (s.bee == s.bird) return kHide;
+    if (s.birdOnBee()) return kHide;
     return kAll;
 }
 
@@ -54,17 +54,45 @@ void addOutcome(std::vector<Outcome<T>>& out, T value, double probability) {
     out.push_back({value, probability});
 }
 
-/// The three independent parts of a step, tabulated: bee per (cell, move action), bird per region cell,
-/// weather per weather value. Each table's outcomes are distinct, so their products are distinct successors.
+/// A state as the digits of its dense key: bee cell (x + width * y), each bird's index in its region, weather
+/// index, battery.
+struct Digits {
+    int bee = 0;
+    std::array<int, kMaxBirds> birds{};
+    int weather = 0;
+    int battery = 0;
+};
+
+/// The digits of dense key k: the key is the mixed-radix number (bee cell, each bird's region index, weather,
+/// battery), bee most significant, with radices (cells, region sizes, weatherValues, batteryLevels).
+Digits splitKey(std::uint64_t k, const std::vector<std::vector<Cell>>& regions, std::uint64_t weatherValues,
+                std::uint64_t batteryLevels) {
+    Digits d;
+    d.battery = int(k % batteryLevels);
+    k /= batteryLevels;
+    d.weather = int(k % weatherValues);
+    k /= weatherValues;
+    for (std::size_t b = regions.size(); b-- > 0;) {
+        d.birds[b] = int(k % regions[b].size());
+        k /= regions[b].size();
+    }
+    d.bee = int(k);
+    return d;
+}
+
+/// The independent parts of a step, tabulated over key digits: bee per (cell, move action), each bird per region
+/// index, weather per weather index. Each table's outcomes are distinct, so their products are distinct
+/// successors.
 class StepTables {
   public:
-    StepTables(const Scenario& sc, const std::vector<int>& regionIndex)
-        : width_(sc.width), dryCount_(static_cast<int>(sc.rainStart.size())), regionIndex_(regionIndex) {
+    StepTables(const Scenario& sc, const std::vector<std::vector<int>>& regionIndex)
+        : weatherValues_(sc.rainStart.size() + sc.rainStop.size()), batteryLevels_(std::uint64_t(sc.battery) + 1) {
         const int cells = sc.width * sc.height;
-        auto inside = [&](int x, int y) { return x >= 0 && x < sc.width && y >= 0 && y < sc.height; };
-        auto moved = [&](Cell c, int a) {
-            Cell to{c.x + kDx[a], c.y + kDy[a]};
-            return inside(to.x, to.y) ? to : c;
+        auto inside = [&](Cell c) { return c.x >= 0 && c.x < sc.width && c.y >= 0 && c.y < sc.height; };
+        auto index = [&](Cell c) { return c.x + sc.width * c.y; };
+        auto moved = [&](Cell c, int a) {  // a move off the grid or into an obstacle leaves the bee where it is
+            const Cell to{c.x + kDx[a], c.y + kDy[a]};
+            return index(sc.isOpen(to) ? to : c);
         };
         const double side = (1.0 - sc.intended) / 3.0;  // each perpendicular move, and staying
         bee_.resize(std::size_t(cells) * 4);
@@ -76,66 +104,96 @@ class StepTables {
                 addOutcome(out, moved(c, a), sc.intended);
                 addOutcome(out, moved(c, perpendicular), side);
                 addOutcome(out, moved(c, perpendicular + 1), side);
-                addOutcome(out, c, side);
+                addOutcome(out, i, side);
             }
         }
-        for (Cell c : sc.birdRegion) {
-            std::vector<Cell> options{c};
-            for (int a = 0; a < 4; ++a) {
-                const Cell to{c.x + kDx[a], c.y + kDy[a]};
-                if (inside(to.x, to.y) && regionIndex[to.x + sc.width * to.y] >= 0) options.push_back(to);
+        for (std::size_t b = 0; b < sc.birds.size(); ++b) {
+            const Bird& bird = sc.birds[b];
+            radix_.push_back(bird.region.size());
+            auto& table = birds_.emplace_back();
+            for (Cell c : bird.region) {
+                std::vector<int> options{regionIndex[b][index(c)]};
+                for (int a = 0; a < 4; ++a) {
+                    const Cell to{c.x + kDx[a], c.y + kDy[a]};
+                    if (inside(to) && regionIndex[b][index(to)] >= 0) options.push_back(regionIndex[b][index(to)]);
+                }
+                auto& out = table.emplace_back();
+                for (int o : options) addOutcome(out, o, 1.0 / double(options.size()));
             }
-            auto& out = bird_.emplace_back();
-            for (Cell o : options) addOutcome(out, o, 1.0 / double(options.size()));
         }
+        const int dryCount = static_cast<int>(sc.rainStart.size());
         auto weatherRow = [&](bool raining, const std::vector<double>& change, int k) {
-            std::vector<Outcome<Weather>> out;
-            addOutcome(out, Weather{!raining, 0}, change[k]);
-            addOutcome(out, Weather{raining, std::min(k + 1, int(change.size()) - 1)}, 1.0 - change[k]);
+            std::vector<Outcome<int>> out;
+            const Weather changed{!raining, 0}, kept{raining, std::min(k + 1, int(change.size()) - 1)};
+            addOutcome(out, weatherIndex(changed, dryCount), change[k]);
+            addOutcome(out, weatherIndex(kept, dryCount), 1.0 - change[k]);
             return out;
         };
-        for (int k = 0; k < int(sc.rainStart.size()); ++k) weather_.push_back(weatherRow(false, sc.rainStart, k));
+        for (int k = 0; k < dryCount; ++k) weather_.push_back(weatherRow(false, sc.rainStart, k));
         for (int j = 0; j < int(sc.rainStop.size()); ++j) weather_.push_back(weatherRow(true, sc.rainStop, j));
     }
 
-    /// Calls emit(successor, probability) for each successor of s under move or stay action a.
+    /// Calls emit(successor key, probability) for each successor of s under move or stay action a; the bee's
+    /// outcomes vary slowest, then each bird's in order, then the weather's.
     template <class Emit>
-    void forEachSuccessor(const GardenState& s, Action a, Emit&& emit) const {
-        const Outcome<Cell> stay[] = {{s.bee, 1.0}};
-        const std::span<const Outcome<Cell>> bee =
-            a == kStay ? std::span<const Outcome<Cell>>(stay) : bee_[std::size_t(s.bee.x + width_ * s.bee.y) * 4 + a];
-        const auto& bird = bird_[regionIndex_[s.bird.x + width_ * s.bird.y]];
-        const auto& weather = weather_[weatherIndex(s.weather, dryCount_)];
+    void forEachSuccessor(const Digits& s, Action a, Emit&& emit) const {
+        const Outcome<int> stay[] = {{s.bee, 1.0}};
+        const std::span<const Outcome<int>> bee =
+            a == kStay ? std::span<const Outcome<int>>(stay) : bee_[std::size_t(s.bee) * 4 + a];
+        const auto& weather = weather_[std::size_t(s.weather)];
+        const auto battery = std::uint64_t(s.battery - 1);
         for (const auto& b : bee)
-            for (const auto& f : bird)
+            forEachBirds(s, 0, std::uint64_t(b.value), b.probability, [&](std::uint64_t code, double p) {
                 for (const auto& w : weather)
-                    emit(GardenState{b.value, f.value, w.value, s.battery - 1},
-                         b.probability * f.probability * w.probability);
+                    emit((code * weatherValues_ + std::uint64_t(w.value)) * batteryLevels_ + battery,
+                         p * w.probability);
+            });
     }
 
   private:
-    int width_;
-    int dryCount_;
-    const std::vector<int>& regionIndex_;
-    std::vector<std::vector<Outcome<Cell>>> bee_;         // [cell * 4 + move action]
-    std::vector<std::vector<Outcome<Cell>>> bird_;        // [region index]
-    std::vector<std::vector<Outcome<Weather>>> weather_;  // [weather index]
+    /// The key prefix and probability of every joint move of birds i, i + 1, ... (bird i slowest).
+    template <class Emit>
+    void forEachBirds(const Digits& s, std::size_t i, std::uint64_t code, double p, Emit&& emit) const {
+        if (i == birds_.size()) {
+            emit(code, p);
+            return;
+        }
+        for (const auto& o : birds_[i][std::size_t(s.birds[i])])
+            forEachBirds(s, i + 1, code * radix_[i] + std::uint64_t(o.value), p * o.probability, emit);
+    }
+
+    std::uint64_t weatherValues_, batteryLevels_;
+    std::vector<std::uint64_t> radix_;                           // per bird, its region's size
+    std::vector<std::vector<Outcome<int>>> bee_;                 // [cell * 4 + move action]
+    std::vector<std::vector<std::vector<Outcome<int>>>> birds_;  // [bird][region index]
+    std::vector<std::vector<Outcome<int>>> weather_;             // [weather index]
 };
 
-/// Per cell, the index of that cell in the bird's region, or -1.
-std::vector<int> makeRegionIndex(const Scenario& sc) {
+/// Per bird, per cell, the index of that cell in the bird's region, or -1.
+std::vector<std::vector<int>> makeRegionIndex(const Scenario& sc) {
     POPLAR_ASSERT(sc.width > 0 && sc.height > 0, "empty grid");
-    std::vector<int> index(std::size_t(sc.width) * sc.height, -1);
-    for (std::size_t i = 0; i < sc.birdRegion.size(); ++i) {
-        const Cell c = sc.birdRegion[i];
-        POPLAR_ASSERT(c.x >= 0 && c.x < sc.width && c.y >= 0 && c.y < sc.height, "bird region outside the grid");
-        POPLAR_ASSERT(index[c.x + sc.width * c.y] < 0, "bird region lists a cell twice");
-        index[c.x + sc.width * c.y] = int(i);
+    std::vector<std::vector<int>> out;
+    for (const Bird& bird : sc.birds) {
+        std::vector<int>& index = out.emplace_back(std::size_t(sc.width) * sc.height, -1);
+        for (std::size_t i = 0; i < bird.region.size(); ++i) {
+            const Cell c = bird.region[i];
+            POPLAR_ASSERT(c.x >= 0 && c.x < sc.width && c.y >= 0 && c.y < sc.height, "bird region outside the grid");
+            POPLAR_ASSERT(index[c.x + sc.width * c.y] < 0, "bird region lists a cell twice");
+            index[c.x + sc.width * c.y] = int(i);
+        }
     }
-    return index;
+    return out;
+}
+
+std::vector<std::vector<Cell>> regionsOf(const Scenario& sc) {
+    std::vector<std::vector<Cell>> out;
+    for (const Bird& bird : sc.birds) out.push_back(bird.region);
+    return out;
 }
 
 }  // namespace
+
+bool GardenState::birdOnBee() const { return std::find(birds.begin(), birds.end(), bee) != birds.end(); }
 
 GardenMdp::GardenMdp(const Scenario& scenario, std::uint64_t maxBytes)
     : width_(scenario.width),
@@ -143,14 +201,18 @@ GardenMdp::GardenMdp(const Scenario& scenario, std::uint64_t maxBytes)
       dryCount_(static_cast<int>(scenario.rainStart.size())),
       rainCount_(static_cast<int>(scenario.rainStop.size())),
       battery_(scenario.battery),
-      regionCount_(static_cast<int>(scenario.birdRegion.size())),
       regionIndex_(makeRegionIndex(scenario)),
+      regions_(regionsOf(scenario)),
       mdp_(build(scenario, maxBytes)) {}
 
-std::uint64_t GardenMdp::estimateBytes(std::uint64_t states, std::uint64_t rows, std::uint64_t transitions) {
-    // A name such as "bee(10,12) bird(3,1) R2 b40" outgrows the short-string buffer: its heap block counts too.
-    constexpr std::uint64_t kBytesPerName = sizeof(std::string) + 32;
-    return states * (planner::SparseModel::kBytesPerState + sizeof(Label) + kBytesPerName) +
+std::uint64_t GardenMdp::estimateBytes(std::uint64_t states, std::uint64_t rows, std::uint64_t transitions,
+                                       std::uint64_t birds) {
+    // A name such as "bee(10,12) bird(3,1) R2 b40" outgrows the short-string buffer: its heap block counts too,
+    // 12 more characters (" bird(xx,yy)") per further bird; the state's bird cells are on the heap too.
+    const std::uint64_t extraBirds = birds > 1 ? birds - 1 : 0;
+    const std::uint64_t bytesPerName = sizeof(std::string) + 32 + 12 * extraBirds;
+    const std::uint64_t bytesPerBirds = sizeof(Cell) * birds;
+    return states * (planner::SparseModel::kBytesPerState + sizeof(Label) + bytesPerName + bytesPerBirds) +
            rows * planner::SparseModel::kBytesPerRow + transitions * planner::SparseModel::kBytesPerEntry;
 }
 
@@ -160,51 +222,61 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes)
     POPLAR_ASSERT(dryCount_ > 0 && rainCount_ > 0, "empty rain arrays");
     POPLAR_ASSERT(sc.beeStart.x >= 0 && sc.beeStart.x < width_ && sc.beeStart.y >= 0 && sc.beeStart.y < height_,
                   "bee start outside the grid");
-    POPLAR_ASSERT(sc.inBirdRegion(sc.birdStart), "bird start outside its region");
+    POPLAR_ASSERT(!sc.isObstacle(sc.beeStart), "bee start on an obstacle");
+    POPLAR_ASSERT(sc.birds.size() <= kMaxBirds, "more than kMaxBirds birds");
+    for (const Bird& bird : sc.birds) POPLAR_ASSERT(bird.roams(bird.start), "bird start outside its region");
     POPLAR_ASSERT(sc.flowers.size() <= planner::kMaxPropositions, "more than 64 flower kinds");
 
-    // The dense index: one slot per (bee cell, bird region cell, weather, battery).
+    // The dense index: one slot per (bee cell, each bird's region cell, weather, battery).
+    std::vector<std::uint64_t> factors{std::uint64_t(width_) * height_};
+    for (const auto& region : regions_) factors.push_back(region.size());
+    factors.push_back(std::uint64_t(dryCount_) + rainCount_);
+    factors.push_back(std::uint64_t(battery_) + 1);
     std::uint64_t keys = 1;
-    for (std::uint64_t factor : {std::uint64_t(width_) * height_, std::uint64_t(regionCount_),
-                                 std::uint64_t(dryCount_) + rainCount_, std::uint64_t(battery_) + 1}) {
+    for (std::uint64_t factor : factors) {
         keys *= factor;
         if (keys > kMaxKeys) {
             const std::string limit = std::to_string(kMaxKeys);
             throw base::LimitError(
                 base::SourceLocation{sc.sourceFile, sc.gardenLine, "garden"},
-                "more than " + limit + " abstract states (bee cells x bird cells x weather values x " +
-                    "battery levels); shrink the grid, the bird's region, the rain arrays or the battery");
+                "more than " + limit + " abstract states (bee cells x each bird's cells x weather values x " +
+                    "battery levels); shrink the grid, the birds' regions, the rain arrays or the battery");
         }
     }
     index_.assign(keys, kNoState);
 
     // Breadth-first discovery of the reachable states.
     const StepTables steps(sc, regionIndex_);
-    const GardenState start{sc.beeStart, sc.birdStart, Weather{false, 0}, sc.battery};
-    index_[key(start)] = 0;
+    const GardenState start{sc.beeStart, sc.birdStarts(), Weather{false, 0}, sc.battery};
+    std::vector<std::uint64_t> keys_{key(start)};  // per state
+    index_[keys_[0]] = 0;
     states_.push_back(start);
+    auto digits = [&](std::uint64_t k) {
+        return splitKey(k, regions_, std::uint64_t(dryCount_ + rainCount_), std::uint64_t(battery_ + 1));
+    };
     std::size_t rows = 0, entries = 0;  // to size the builder exactly
     for (std::size_t i = 0; i < states_.size(); ++i) {
-        const GardenState s = states_[i];
-        for (Action a : actionsOf(s)) {
+        const Digits d = digits(keys_[i]);
+        for (Action a : actionsOf(states_[i])) {
             ++rows;
             if (a == kStop) {
                 ++entries;
                 continue;
             }
-            steps.forEachSuccessor(s, a, [&](const GardenState& t, double) {
+            steps.forEachSuccessor(d, a, [&](std::uint64_t t, double) {
                 ++entries;
-                StateId& slot = index_[key(t)];
+                StateId& slot = index_[t];
                 if (slot == kNoState) {
                     slot = static_cast<StateId>(states_.size());
-                    states_.push_back(t);
+                    states_.push_back(decode(t));
+                    keys_.push_back(t);
                 }
             });
         }
     }
 
     // Counted, not yet allocated: refuse what would not fit.
-    const std::uint64_t bytes = estimateBytes(states_.size() + 1, rows, entries);
+    const std::uint64_t bytes = estimateBytes(states_.size() + 1, rows, entries, regions_.size());
     if (bytes > maxBytes)
         throw base::LimitError(base::SourceLocation{sc.sourceFile, sc.gardenLine, "garden"},
                                "the garden MDP would have " + std::to_string(states_.size() + 1) + " states, " +
@@ -212,7 +284,7 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes)
                                    " transitions, about " + base::formatMiB(bytes) + ", more than the limit of " +
                                    base::formatMiB(maxBytes) +
                                    " (--max-memory; default: the machine's memory or ulimit -v); shrink the grid, "
-                                   "the bird's region or the battery");
+                                   "the birds' regions or the battery");
 
     // The rows, state by state in discovery order; s_bot comes last.
     const auto terminal = static_cast<StateId>(states_.size());
@@ -226,6 +298,7 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes)
     names.reserve(terminal + 1);
     for (StateId id = 0; id < terminal; ++id) {
         const GardenState& s = states_[id];
+        const Digits d = digits(keys_[id]);
         builder.startState();
         for (Action a : actionsOf(s)) {
             builder.startRow(a);
@@ -233,7 +306,7 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes)
                 builder.addEntry(terminal, 1.0);
                 continue;
             }
-            steps.forEachSuccessor(s, a, [&](const GardenState& t, double p) { builder.addEntry(index_[key(t)], p); });
+            steps.forEachSuccessor(d, a, [&](std::uint64_t t, double p) { builder.addEntry(index_[t], p); });
         }
         labels.push_back(labelOf(sc, s));
         names.push_back(nameOf(s));
@@ -250,16 +323,30 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes)
 
 bool GardenMdp::inRange(const GardenState& s) const {
     auto inGrid = [&](Cell c) { return c.x >= 0 && c.x < width_ && c.y >= 0 && c.y < height_; };
+    if (s.birds.size() != regions_.size()) return false;
+    for (std::size_t b = 0; b < s.birds.size(); ++b)
+        if (!inGrid(s.birds[b]) || regionIndex_[b][s.birds[b].x + width_ * s.birds[b].y] < 0) return false;
     const int weatherValues = s.weather.raining ? rainCount_ : dryCount_;
-    return inGrid(s.bee) && inGrid(s.bird) && regionIndex_[s.bird.x + width_ * s.bird.y] >= 0 && s.weather.count >= 0 &&
-           s.weather.count < weatherValues && s.battery >= 0 && s.battery <= battery_;
+    return inGrid(s.bee) && s.weather.count >= 0 && s.weather.count < weatherValues && s.battery >= 0 &&
+           s.battery <= battery_;
 }
 
 std::uint64_t GardenMdp::key(const GardenState& s) const {
     std::uint64_t k = std::uint64_t(s.bee.x + width_ * s.bee.y);
-    k = k * regionCount_ + std::uint64_t(regionIndex_[s.bird.x + width_ * s.bird.y]);
+    for (std::size_t b = 0; b < regions_.size(); ++b)
+        k = k * regions_[b].size() + std::uint64_t(regionIndex_[b][s.birds[b].x + width_ * s.birds[b].y]);
     k = k * std::uint64_t(dryCount_ + rainCount_) + std::uint64_t(weatherIndex(s.weather, dryCount_));
     return k * std::uint64_t(battery_ + 1) + std::uint64_t(s.battery);
+}
+
+GardenState GardenMdp::decode(std::uint64_t k) const {
+    const Digits d = splitKey(k, regions_, std::uint64_t(dryCount_ + rainCount_), std::uint64_t(battery_ + 1));
+    GardenState s;
+    s.bee = {d.bee % width_, d.bee / width_};
+    for (std::size_t b = 0; b < regions_.size(); ++b) s.birds.push_back(regions_[b][std::size_t(d.birds[b])]);
+    s.weather = d.weather < dryCount_ ? Weather{false, d.weather} : Weather{true, d.weather - dryCount_};
+    s.battery = d.battery;
+    return s;
 }
 
 std::optional<StateId> GardenMdp::find(const GardenState& s) const {
@@ -270,15 +357,17 @@ std::optional<StateId> GardenMdp::find(const GardenState& s) const {
 }
 
 Label GardenMdp::labelOf(const Scenario& scenario, const GardenState& s) {
-    if (s.weather.raining || s.bird == s.bee) return 0;
+    if (s.weather.raining || s.birdOnBee()) return 0;
     const int kind = scenario.flowerAt(s.bee);
     return kind < 0 ? 0 : Label{1} << kind;
 }
 
 std::string GardenMdp::nameOf(const GardenState& s) {
     auto cell = [](Cell c) { return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")"; };
-    return "bee" + cell(s.bee) + " bird" + cell(s.bird) + " " + (s.weather.raining ? "R" : "D") +
-           std::to_string(s.weather.count) + " b" + std::to_string(s.battery);
+    std::string out = "bee" + cell(s.bee);
+    for (Cell b : s.birds) out += " bird" + cell(b);
+    return out + " " + (s.weather.raining ? "R" : "D") + std::to_string(s.weather.count) + " b" +
+           std::to_string(s.battery);
 }
 
 }  // namespace poplar::sim

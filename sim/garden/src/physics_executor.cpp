@@ -46,7 +46,8 @@ struct PhysicsExecutor::Model {
           policy(policy),
           flight(flight),
           intended(scenario.simIntended()),
-          wind(scenario.sim.wind) {
+          wind(scenario.sim.wind),
+          birdStarts(scenario.birdStarts()) {
         const planner::LabeledMdp& mdp = garden.mdp();
         const std::uint32_t nq = pdfa.numStates();
         productIndex.assign(std::size_t(mdp.numStates()) * nq, kUnknownState);
@@ -62,12 +63,14 @@ struct PhysicsExecutor::Model {
             symbolBit.push_back(it == ap.end() ? -1 : static_cast<int>(it - ap.begin()));
         }
         for (const std::string& name : product.model.actionNames()) actions.push_back(actionKind(name));
-        birdOptions.resize(std::size_t(scenario.width) * scenario.height);
-        for (const Cell c : scenario.birdRegion) {
-            std::vector<Cell>& options = birdOptions[cellIndex(c)];
-            options.push_back(c);
-            for (Move m : {Move::North, Move::South, Move::East, Move::West})
-                if (scenario.inBirdRegion(neighbour(c, m))) options.push_back(neighbour(c, m));
+        for (const Bird& bird : scenario.birds) {
+            auto& perCell = birdOptions.emplace_back(std::size_t(scenario.width) * scenario.height);
+            for (const Cell c : bird.region) {
+                std::vector<Cell>& options = perCell[cellIndex(c)];
+                options.push_back(c);
+                for (Move m : {Move::North, Move::South, Move::East, Move::West})
+                    if (bird.roams(neighbour(c, m))) options.push_back(neighbour(c, m));
+            }
         }
     }
 
@@ -98,10 +101,14 @@ struct PhysicsExecutor::Model {
         return Move::Stay;
     }
 
-    Cell birdStep(Cell bird, base::CounterRng& rng) const {
-        POPLAR_ASSERT(scenario.inBirdRegion(bird), "the bird left its region");
-        const std::vector<Cell>& options = birdOptions[cellIndex(bird)];
-        return options[rng.below(options.size())];
+    /// Each bird's next cell, bird by bird: one draw each.
+    void birdSteps(const std::vector<Cell>& birds, std::vector<Cell>& targets, base::CounterRng& rng) const {
+        targets.resize(birds.size());
+        for (std::size_t b = 0; b < birds.size(); ++b) {
+            POPLAR_ASSERT(scenario.birds[b].roams(birds[b]), "a bird left its region");
+            const std::vector<Cell>& options = birdOptions[b][cellIndex(birds[b])];
+            targets[b] = options[rng.below(options.size())];
+        }
     }
 
     Weather weatherStep(Weather w, base::CounterRng& rng) const {
@@ -118,10 +125,12 @@ struct PhysicsExecutor::Model {
     FlightParams flight;
     double intended;
     WindField wind;
+    std::vector<Cell> birdStarts;
     std::vector<planner::StateId> productIndex;  // s * |Q| + q -> product state
     std::vector<int> symbolBit;                  // flower kind -> PDFA proposition bit, or -1
     std::vector<ActionKind> actions;             // per product action id
-    std::vector<std::vector<Cell>> birdOptions;  // per region cell: stay, then its neighbours in the region
+    // Per bird, per cell of its region: stay, then its neighbours in the region.
+    std::vector<std::vector<std::vector<Cell>>> birdOptions;
 };
 
 namespace {
@@ -174,6 +183,7 @@ class PhysicsWorker final : public RolloutWorker {
         std::uint32_t q = 0;
         GardenState state;
         Weather nextWeather;
+        std::vector<Cell> birdTargets;
         planner::ActionId action = 0;
         Trajectory trajectory;
         GardenTrace* trace = nullptr;  // the garden part of `trajectory`, when trajectories are recorded
@@ -195,18 +205,28 @@ class PhysicsWorker final : public RolloutWorker {
             slot.trace->states.clear();
             slot.trace->poses.clear();
         }
-        world_.resetSlot(k, m_.scenario.beeStart, m_.scenario.birdStart);
-        slot.state = GardenState{world_.beeCell(k), world_.birdCell(k), Weather{false, 0}, m_.scenario.battery};
+        world_.resetSlot(k, m_.scenario.beeStart, m_.birdStarts);
+        slot.state.bee = world_.beeCell(k);
+        readBirds(k);
+        slot.state.weather = Weather{false, 0};
+        slot.state.battery = m_.scenario.battery;
         slot.component = m_.policy.drawComponent(slot.rng);
         slot.q = m_.pdfa.initial();
         observeLabel(k);
         if (record_.poses) pushSnapshot(k, 0);
     }
 
+    /// Reads the birds' cells of slot k off the physics into its state.
+    void readBirds(int k) {
+        std::vector<Cell>& birds = slots_[std::size_t(k)].state.birds;
+        birds.resize(world_.birds());
+        for (std::size_t b = 0; b < birds.size(); ++b) birds[b] = world_.birdCell(k, b);
+    }
+
     /// Reads the label of the slot's current state off the physics and moves the automaton.
     void observeLabel(int k) {
         Slot& slot = slots_[std::size_t(k)];
-        const bool visible = !slot.state.weather.raining && !(slot.state.bee == slot.state.bird);
+        const bool visible = !slot.state.weather.raining && !slot.state.birdOnBee();
         const planner::Label label = visible ? world_.flowersAt(k) : 0;
         slot.q = m_.pdfa.next(slot.q, m_.symbol(label));
         if (record_.trajectory) {
@@ -235,10 +255,10 @@ class PhysicsWorker final : public RolloutWorker {
             return false;
         }
         const Move move = m_.actuate(kind.move, slot.rng);
-        const Cell birdTarget = m_.birdStep(slot.state.bird, slot.rng);
+        m_.birdSteps(slot.state.birds, slot.birdTargets, slot.rng);
         slot.nextWeather = m_.weatherStep(slot.state.weather, slot.rng);
         const Vec2 wind = m_.wind.sample(slot.rng);
-        world_.command(k, move, birdTarget, wind);
+        world_.command(k, move, slot.birdTargets, wind);
         slot.flying = true;
         return true;
     }
@@ -247,7 +267,10 @@ class PhysicsWorker final : public RolloutWorker {
     void observe(int k) {
         Slot& slot = slots_[std::size_t(k)];
         slot.flying = false;
-        slot.state = GardenState{world_.beeCell(k), world_.birdCell(k), slot.nextWeather, slot.state.battery - 1};
+        slot.state.bee = world_.beeCell(k);
+        readBirds(k);
+        slot.state.weather = slot.nextWeather;
+        slot.state.battery -= 1;
         observeLabel(k);
         if (record_.poses) fillBookkeeping(slot, static_cast<int>(slot.record.steps), slot.trace->poses.back());
     }
@@ -267,7 +290,7 @@ class PhysicsWorker final : public RolloutWorker {
         s.pdfaState = m_.pdfa.states()[slot.q];
         s.className = m_.pdfa.classNames()[m_.pdfa.classOf(slot.q)];
         s.actionName = slot.record.steps == 0 ? "" : m_.product.model.actionNames()[slot.action];
-        s.hidden = slot.state.bee == slot.state.bird;
+        s.hidden = slot.state.birdOnBee();
     }
 
     /// Appends a snapshot of slot k; step < 0 means "during the current decision step".

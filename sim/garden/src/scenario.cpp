@@ -121,29 +121,68 @@ void readSim(const Reader& r, const YAML::Node& n, SimConfig& sim) {
     if (w.has("gust_strength")) wind.gustStrength = r.nonNegative(w.get("gust_strength"), w.child("gust_strength"));
 }
 
+/// One bird, {start, region}, at `key` (bird, or birds[i]).
+Bird readBird(const Reader& r, const YAML::Node& n, const std::string& key, const Scenario& s) {
+    YamlMap m(r, n, key, {"start", "region"});
+    const YAML::Node start = m.required("start");
+    Bird bird{r.readCell(start, m.child("start"), s.width, s.height),
+              r.readCells(m.required("region"), m.child("region"), s.width, s.height)};
+    if (!bird.roams(bird.start))
+        r.fail(start, m.child("start"), "the bird's start " + cellText(bird.start) + " is not in " + m.child("region"));
+    return bird;
+}
+
+/// `bird:` (one bird) or `birds:` (a list of them, possibly empty), not both.
+void readBirds(const Reader& r, const YamlMap& top, Scenario& s) {
+    if (!top.has("birds")) {
+        s.birds.push_back(readBird(r, top.required("bird"), "bird", s));
+        return;
+    }
+    const YAML::Node list = top.get("birds");
+    if (top.has("bird")) r.fail(list, "birds", "give either bird (one bird) or birds (a list of birds), not both");
+    r.expectSequence(list, "birds", "a list of birds [{start: [x, y], region: [[x, y], ...]}, ...]");
+    if (list.size() > kMaxBirds) r.fail(list, "birds", "at most " + std::to_string(kMaxBirds) + " birds");
+    for (std::size_t i = 0; i < list.size(); ++i)
+        s.birds.push_back(readBird(r, list[i], "birds[" + std::to_string(i) + "]", s));
+}
+
+/// No obstacle may lie where the bee must be able to go: a flower, the bee's start, a bird's region.
+void checkObstacles(const Reader& r, const YAML::Node& n, const Scenario& s) {
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+        const Cell c = s.obstacles[i];
+        std::string clash;
+        if (const int kind = s.flowerAt(c); kind >= 0) clash = "has flower '" + s.flowers[kind].name + "'";
+        if (c == s.beeStart) clash = "is the bee's start";
+        if (s.inBirdRegion(c)) clash = "is in a bird's region";
+        if (!clash.empty())
+            r.fail(n[i], "garden.obstacles[" + std::to_string(i) + "]",
+                   "cell " + cellText(c) + " is an obstacle but " + clash);
+    }
+}
+
 Scenario readScenario(const Reader& r, const YAML::Node& root, const std::string& sourceName) {
     Scenario s;
     s.sourceFile = sourceName;
-    YamlMap top(r, root, "", {"name", "garden", "bee", "bird", "rain", "preferences", "order", "sim", "expect"});
+    YamlMap top(r, root, "",
+                {"name", "garden", "bee", "bird", "birds", "rain", "preferences", "order", "sim", "expect"});
     s.name = r.readString(top.required("name"), "name");
 
-    YamlMap garden(r, top.required("garden"), "garden", {"width", "height", "flowers"});
+    YamlMap garden(r, top.required("garden"), "garden", {"width", "height", "flowers", "obstacles"});
     s.gardenLine = garden.line();
     s.width = r.integer(garden.required("width"), "garden.width", 1, kMaxGridSide);
     s.height = r.integer(garden.required("height"), "garden.height", 1, kMaxGridSide);
     readFlowers(r, garden.required("flowers"), "garden.flowers", s);
+    const YAML::Node obstacles = garden.get("obstacles");
+    if (obstacles) s.obstacles = r.readCells(obstacles, "garden.obstacles", s.width, s.height);
 
     YamlMap bee(r, top.required("bee"), "bee", {"start", "battery", "intended"});
     s.beeStart = r.readCell(bee.required("start"), "bee.start", s.width, s.height);
     s.battery = r.integer(bee.required("battery"), "bee.battery", 0, kMaxBattery);
     if (bee.has("intended")) s.intended = r.probability(bee.get("intended"), "bee.intended");
 
-    YamlMap bird(r, top.required("bird"), "bird", {"start", "region"});
-    const YAML::Node birdStart = bird.required("start");
-    s.birdStart = r.readCell(birdStart, "bird.start", s.width, s.height);
-    s.birdRegion = r.readCells(bird.required("region"), "bird.region", s.width, s.height);
-    if (!s.inBirdRegion(s.birdStart))
-        r.fail(birdStart, "bird.start", "the bird's start " + cellText(s.birdStart) + " is not in bird.region");
+    readBirds(r, top, s);
+
+    if (obstacles) checkObstacles(r, obstacles, s);
 
     YamlMap rain(r, top.required("rain"), "rain", {"start", "stop"});
     s.rainStart = r.readProbabilities(rain.required("start"), "rain.start");
@@ -173,9 +212,21 @@ int Scenario::flowerAt(Cell c) const {
     return -1;
 }
 
+bool Bird::roams(Cell c) const { return std::find(region.begin(), region.end(), c) != region.end(); }
+
 bool Scenario::inBirdRegion(Cell c) const {
-    return std::find(birdRegion.begin(), birdRegion.end(), c) != birdRegion.end();
+    return std::any_of(birds.begin(), birds.end(), [&](const Bird& b) { return b.roams(c); });
 }
+
+std::vector<Cell> Scenario::birdStarts() const {
+    std::vector<Cell> out;
+    for (const Bird& b : birds) out.push_back(b.start);
+    return out;
+}
+
+bool Scenario::isObstacle(Cell c) const { return std::find(obstacles.begin(), obstacles.end(), c) != obstacles.end(); }
+
+bool Scenario::isOpen(Cell c) const { return c.x >= 0 && c.x < width && c.y >= 0 && c.y < height && !isObstacle(c); }
 
 Scenario parseScenario(const std::string& yamlText, const std::string& sourceName) {
     return readScenario(Reader(sourceName), base::parseYaml(yamlText, sourceName), sourceName);

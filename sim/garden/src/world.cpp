@@ -13,8 +13,8 @@
 namespace poplar::sim {
 namespace {
 
-// Collision categories: bees meet walls only; flower sensors meet nothing (birds have no fixture).
-constexpr std::uint16_t kWallCategory = 0x1;
+// Collision categories: bees meet walls and obstacles only; flower sensors meet nothing (birds have no fixture).
+constexpr std::uint16_t kWallCategory = 0x1;  // walls and obstacles
 constexpr std::uint16_t kBeeCategory = 0x2;
 constexpr std::uint16_t kFlowerCategory = 0x4;
 
@@ -37,12 +37,13 @@ void validate(const Scenario& s) {
     require(std::abs(steps - std::round(steps)) < 1e-9 && std::round(steps) >= 1, s, "sim.physics_hz",
             "sim.step_seconds x sim.physics_hz must be a whole number of physics steps, not " + std::to_string(steps));
     require(s.flowers.size() <= planner::kMaxPropositions, s, "garden.flowers", "at most 64 kinds");
+    auto inGrid = [&](Cell c) { return c.x >= 0 && c.x < s.width && c.y >= 0 && c.y < s.height; };
+    auto cellText = [](Cell c) { return "cell (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; };
     for (const FlowerKind& kind : s.flowers) {
-        for (const Cell& c : kind.cells) {
-            require(c.x >= 0 && c.x < s.width && c.y >= 0 && c.y < s.height, s, "garden.flowers." + kind.name,
-                    "cell (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ") is outside the grid");
-        }
+        for (const Cell& c : kind.cells)
+            require(inGrid(c), s, "garden.flowers." + kind.name, cellText(c) + " is outside the grid");
     }
+    for (const Cell& c : s.obstacles) require(inGrid(c), s, "garden.obstacles", cellText(c) + " is outside the grid");
 }
 
 }  // namespace
@@ -50,9 +51,9 @@ void validate(const Scenario& s) {
 struct GardenWorld::Impl final : b2ContactListener {
     struct Slot {
         b2Body* bee = nullptr;
-        b2Body* bird = nullptr;
+        std::vector<b2Body*> birds;
         FlightPlan beePlan;
-        FlightPlan birdPlan;
+        std::vector<FlightPlan> birdPlans;
         Vec2 wind;
         int phase = 0;               // physics steps since the last command (saturates after the decision step)
         long long physicsSteps = 0;  // since the last reset
@@ -60,7 +61,8 @@ struct GardenWorld::Impl final : b2ContactListener {
     };
 
     Impl(const Scenario& scenario, int slotCount, const FlightParams& params)
-        : width(scenario.width),
+        : birdCount(scenario.birds.size()),
+          width(scenario.width),
           height(scenario.height),
           cell(scenario.sim.cellSize),
           controller(scenario.sim, params),
@@ -69,6 +71,7 @@ struct GardenWorld::Impl final : b2ContactListener {
         world.SetAllowSleeping(false);
         world.SetContactListener(this);
         addWalls();
+        addObstacles(scenario);
         addFlowers(scenario);
         slots.resize(static_cast<std::size_t>(slotCount));
         for (int i = 0; i < slotCount; ++i) addSlot(i);
@@ -93,6 +96,26 @@ struct GardenWorld::Impl final : b2ContactListener {
             fixture.filter.categoryBits = kWallCategory;
             fixture.filter.maskBits = kBeeCategory;
             walls->CreateFixture(&fixture);
+        }
+    }
+
+    /// One static box per obstacle cell, exactly the cell, frictionless like the walls.
+    void addObstacles(const Scenario& scenario) {
+        blocked.assign(static_cast<std::size_t>(width) * height, 0);
+        b2BodyDef def;
+        obstacleBody = world.CreateBody(&def);
+        const float half = static_cast<float>(cell / 2);
+        for (const Cell& c : scenario.obstacles) {
+            blocked[static_cast<std::size_t>(c.x) + static_cast<std::size_t>(width) * c.y] = 1;
+            b2PolygonShape box;
+            box.SetAsBox(half, half, toB2(centreOf(c)), 0);
+            b2FixtureDef fixture;
+            fixture.shape = &box;
+            fixture.friction = 0;
+            fixture.restitution = 0;
+            fixture.filter.categoryBits = kWallCategory;
+            fixture.filter.maskBits = kBeeCategory;
+            obstacleBody->CreateFixture(&fixture);
         }
     }
 
@@ -140,36 +163,66 @@ struct GardenWorld::Impl final : b2ContactListener {
         mass.I = 0;
         slot.bee->SetMassData(&mass);
 
-        // The bird meets nothing, so it needs no fixture: a fixture would only add a broad-phase proxy to move
+        // A bird meets nothing, so it needs no fixture: a fixture would only add a broad-phase proxy to move
         // every step (about a third of a slot's step cost). Its radius is FlightParams::birdRadius.
         b2BodyDef birdDef;
         birdDef.type = b2_kinematicBody;
         birdDef.allowSleep = false;
-        slot.bird = world.CreateBody(&birdDef);
+        for (std::size_t b = 0; b < birdCount; ++b) slot.birds.push_back(world.CreateBody(&birdDef));
+        slot.birdPlans.resize(birdCount);
     }
 
-    void reset(Slot& slot, Cell bee, Cell bird) {
-        const Vec2 beeCentre = centreOf(bee), birdCentre = centreOf(bird);
+    void reset(Slot& slot, Cell bee, const std::vector<Cell>& birds) {
+        const Vec2 beeCentre = centreOf(bee);
         slot.bee->SetTransform(toB2(beeCentre), 0);
         slot.bee->SetLinearVelocity(b2Vec2(0, 0));
-        slot.bird->SetTransform(toB2(birdCentre), 0);
-        slot.bird->SetLinearVelocity(b2Vec2(0, 0));
         slot.beePlan = {beeCentre, {}, false};
-        slot.birdPlan = {birdCentre, {}, false};
+        for (std::size_t b = 0; b < birdCount; ++b) {
+            const Vec2 birdCentre = centreOf(birds[b]);
+            slot.birds[b]->SetTransform(toB2(birdCentre), 0);
+            slot.birds[b]->SetLinearVelocity(b2Vec2(0, 0));
+            slot.birdPlans[b] = {birdCentre, {}, false};
+        }
         slot.wind = {};
         slot.phase = 0;
         slot.physicsSteps = 0;
         slot.wallContacts = 0;
     }
 
-    // Counts bee-wall contacts: bees touch nothing else.
+    // Counts contacts of bees with walls and obstacles: bees touch nothing else.
     void BeginContact(b2Contact* contact) override {
         const std::uintptr_t a = contact->GetFixtureA()->GetUserData().pointer;
         const std::uintptr_t b = contact->GetFixtureB()->GetUserData().pointer;
         ++slots[(a != 0 ? a : b) - 1].wallContacts;
     }
 
+    // Disables the contact of a bee with an obstacle box's corner when a neighbouring box or wall shares that
+    // corner's edges: that neighbour's face holds the bee there with an exact axis normal (see docs/simulator.md).
+    void PreSolve(b2Contact* contact, const b2Manifold*) override {
+        b2Fixture* box = contact->GetFixtureA();
+        b2Fixture* bee = contact->GetFixtureB();
+        if (bee->GetBody() == obstacleBody) std::swap(box, bee);
+        if (box->GetBody() != obstacleBody) return;
+        if (hiddenCorner(*static_cast<const b2PolygonShape*>(box->GetShape()), bee->GetBody()->GetPosition()))
+            contact->SetEnabled(false);
+    }
+
+    /// Whether the bee's centre p lies in a corner region of the box (outside both of its half-open extents
+    /// [lo, hi)) whose corner is shared with a blocked cell next to the box.
+    bool hiddenCorner(const b2PolygonShape& box, b2Vec2 p) const {
+        b2Vec2 lo = box.m_vertices[0], hi = lo;
+        for (int i = 1; i < box.m_count; ++i) lo = b2Min(lo, box.m_vertices[i]), hi = b2Max(hi, box.m_vertices[i]);
+        const bool besideX = lo.x <= p.x && p.x < hi.x, besideY = lo.y <= p.y && p.y < hi.y;
+        if (besideX || besideY) return false;
+        const Cell c = cellOf(fromB2(box.m_centroid));
+        const int sx = p.x >= hi.x ? 1 : -1, sy = p.y >= hi.y ? 1 : -1;
+        return !open({c.x + sx, c.y}) || !open({c.x, c.y + sy});
+    }
+
     bool inside(Cell c) const { return c.x >= 0 && c.x < width && c.y >= 0 && c.y < height; }
+    bool open(Cell c) const {
+        return inside(c) && !blocked[static_cast<std::size_t>(c.x) + static_cast<std::size_t>(width) * c.y];
+    }
     Vec2 centreOf(Cell c) const { return {(c.x + 0.5) * cell, (c.y + 0.5) * cell}; }
     Cell cellOf(Vec2 p) const {
         const auto clamp = [](double v, int n) { return static_cast<int>(std::clamp(std::floor(v), 0.0, n - 1.0)); };
@@ -182,6 +235,7 @@ struct GardenWorld::Impl final : b2ContactListener {
     Slot& at(int slot) { return slots[index(slot)]; }
     const Slot& at(int slot) const { return slots[index(slot)]; }
 
+    std::size_t birdCount;
     int width;
     int height;
     double cell;
@@ -189,13 +243,15 @@ struct GardenWorld::Impl final : b2ContactListener {
     b2World world;
     std::vector<Slot> slots;
     std::vector<std::pair<b2Fixture*, int>> flowers;  // sensor square, flower kind
+    b2Body* obstacleBody = nullptr;
+    std::vector<char> blocked;  // per cell (x + width * y): an obstacle
 };
 
 GardenWorld::GardenWorld(const Scenario& scenario, int slots, const FlightParams& params) {
     validate(scenario);
     POPLAR_ASSERT(slots >= 1, "a world needs at least one slot");
     impl_ = std::make_unique<Impl>(scenario, slots, params);
-    for (int i = 0; i < slots; ++i) resetSlot(i, scenario.beeStart, scenario.birdStart);
+    for (int i = 0; i < slots; ++i) resetSlot(i, scenario.beeStart, scenario.birdStarts());
 }
 
 GardenWorld::~GardenWorld() = default;
@@ -206,25 +262,31 @@ int GardenWorld::slots() const { return static_cast<int>(impl_->slots.size()); }
 int GardenWorld::physicsStepsPerDecision() const { return impl_->controller.steps(); }
 const FlightController& GardenWorld::controller() const { return impl_->controller; }
 
-void GardenWorld::resetSlot(int slot, Cell bee, Cell bird) {
-    POPLAR_ASSERT(impl_->inside(bee) && impl_->inside(bird), "reset cells must lie in the grid");
-    impl_->reset(impl_->at(slot), bee, bird);
+void GardenWorld::resetSlot(int slot, Cell bee, const std::vector<Cell>& birds) {
+    POPLAR_ASSERT(birds.size() == impl_->birdCount, "one cell per bird");
+    POPLAR_ASSERT(
+        impl_->inside(bee) && std::all_of(birds.begin(), birds.end(), [&](Cell c) { return impl_->inside(c); }),
+        "reset cells must lie in the grid");
+    impl_->reset(impl_->at(slot), bee, birds);
 }
 
-void GardenWorld::command(int slot, Move move, Cell birdTarget, Vec2 wind) {
-    POPLAR_ASSERT(impl_->inside(birdTarget), "the bird's target must lie in the grid");
+void GardenWorld::command(int slot, Move move, const std::vector<Cell>& birdTargets, Vec2 wind) {
+    POPLAR_ASSERT(birdTargets.size() == impl_->birdCount, "one target per bird");
     Impl::Slot& s = impl_->at(slot);
     const Cell from = impl_->cellOf(fromB2(s.bee->GetPosition()));
     const Cell to = neighbour(from, move);
     const Vec2 start = impl_->centreOf(from);
-    if (impl_->inside(to)) {
+    if (impl_->open(to)) {
         s.beePlan = {start, impl_->centreOf(to) - start, false};
-    } else {  // fly into the wall and back
+    } else {  // fly into the wall or the obstacle and back
         const double reach = impl_->controller.params().bumpReach * impl_->cell;
         s.beePlan = {start, {reach * (to.x - from.x), reach * (to.y - from.y)}, true};
     }
-    const Vec2 birdStart = impl_->centreOf(impl_->cellOf(fromB2(s.bird->GetPosition())));
-    s.birdPlan = {birdStart, impl_->centreOf(birdTarget) - birdStart, false};
+    for (std::size_t b = 0; b < impl_->birdCount; ++b) {
+        POPLAR_ASSERT(impl_->inside(birdTargets[b]), "a bird's target must lie in the grid");
+        const Vec2 birdStart = impl_->centreOf(impl_->cellOf(fromB2(s.birds[b]->GetPosition())));
+        s.birdPlans[b] = {birdStart, impl_->centreOf(birdTargets[b]) - birdStart, false};
+    }
     s.wind = wind;
     s.phase = 0;
 }
@@ -236,7 +298,9 @@ void GardenWorld::step() {
         const Vec2 thrust =
             controller.thrust(s.beePlan, s.phase, fromB2(s.bee->GetPosition()), fromB2(s.bee->GetLinearVelocity()));
         s.bee->ApplyForceToCenter(toB2(thrust + s.wind), true);
-        s.bird->SetLinearVelocity(toB2(controller.glideVelocity(s.birdPlan, s.phase, fromB2(s.bird->GetPosition()))));
+        for (std::size_t b = 0; b < s.birds.size(); ++b)
+            s.birds[b]->SetLinearVelocity(
+                toB2(controller.glideVelocity(s.birdPlans[b], s.phase, fromB2(s.birds[b]->GetPosition()))));
         s.phase = std::min(s.phase + 1, lastPhase);
         ++s.physicsSteps;
     }
@@ -245,13 +309,25 @@ void GardenWorld::step() {
 
 SlotPose GardenWorld::pose(int slot) const {
     const Impl::Slot& s = impl_->at(slot);
-    return {fromB2(s.bee->GetPosition()), fromB2(s.bee->GetLinearVelocity()), fromB2(s.bird->GetPosition())};
+    SlotPose pose{fromB2(s.bee->GetPosition()), fromB2(s.bee->GetLinearVelocity()), {}};
+    for (const b2Body* bird : s.birds) pose.birds.push_back(fromB2(bird->GetPosition()));
+    return pose;
 }
+
+Cell GardenWorld::beeCell(int slot) const { return cellOf(fromB2(impl_->at(slot).bee->GetPosition())); }
+
+Cell GardenWorld::birdCell(int slot, std::size_t bird) const {
+    const Impl::Slot& s = impl_->at(slot);
+    POPLAR_ASSERT(bird < s.birds.size(), "bird index out of range");
+    return cellOf(fromB2(s.birds[bird]->GetPosition()));
+}
+
+std::size_t GardenWorld::birds() const { return impl_->birdCount; }
 
 Cell GardenWorld::cellOf(Vec2 position) const { return impl_->cellOf(position); }
 Vec2 GardenWorld::centre(Cell c) const { return impl_->centreOf(c); }
 
-planner::Label GardenWorld::flowersAt(int slot) const { return flowersAt(pose(slot).bee); }
+planner::Label GardenWorld::flowersAt(int slot) const { return flowersAt(fromB2(impl_->at(slot).bee->GetPosition())); }
 
 planner::Label GardenWorld::flowersAt(Vec2 point) const {
     planner::Label label = 0;
@@ -269,7 +345,7 @@ void GardenWorld::fillSnapshot(int slot, Snapshot& snapshot) const {
     const SlotPose p = pose(slot);
     snapshot.bee = p.bee;
     snapshot.beeVelocity = p.beeVelocity;
-    snapshot.bird = p.bird;
+    snapshot.birds = p.birds;
     snapshot.beeRadius = impl_->controller.params().beeRadius * impl_->cell;
     snapshot.birdRadius = impl_->controller.params().birdRadius * impl_->cell;
     snapshot.cellSize = impl_->cell;

@@ -45,11 +45,11 @@ double beeHeading(std::span<const sim::Snapshot> history) {
     return 0;
 }
 
-/// Direction the bird faces: from an earlier position to the current one; west before it has moved.
-double birdHeading(std::span<const sim::Snapshot> history) {
-    const sim::Vec2 now = history.back().bird;
+/// Direction bird b faces: from an earlier position to the current one; west before it has moved.
+double birdHeading(std::span<const sim::Snapshot> history, std::size_t b) {
+    const sim::Vec2 now = history.back().birds[b];
     for (auto it = history.rbegin(); it != history.rend(); ++it) {
-        const sim::Vec2 d = now - it->bird;
+        const sim::Vec2 d = now - it->birds[b];
         if (d.norm() > 0.02 * it->cellSize) return std::atan2(-d.y, d.x);
     }
     return std::numbers::pi;
@@ -69,7 +69,7 @@ class FramePainter {
             for (int x = 0; x < sc.width; ++x)
                 cv::rectangle(image_, cellRect({x, y}), draw::bgr((x + y) % 2 == 0 ? s_.cellEven : s_.cellOdd),
                               cv::FILLED);
-        birdRegion();
+        birdRegions();
         const int thin = std::max(1, static_cast<int>(std::lround(l_.unit)));
         for (int x = 1; x < sc.width; ++x) {
             const int px = l_.grid.x + x * l_.cellPixels;
@@ -78,6 +78,10 @@ class FramePainter {
         for (int y = 1; y < sc.height; ++y) {
             const int py = l_.grid.y + y * l_.cellPixels;
             cv::line(image_, {l_.grid.x, py}, {l_.grid.x + l_.grid.width - 1, py}, draw::bgr(s_.gridLine), thin);
+        }
+        for (const sim::Cell& c : sc.obstacles) {
+            const sim::Vec2 p = cellCentre(c);
+            glyphs_.hedge(p.x, p.y, 0.5 * l_.cellPixels);
         }
         cv::rectangle(image_, toCv(l_.grid), draw::bgr(draw::shade(s_.gridLine, 0.8)), 2 * thin);
         coordinates();
@@ -129,12 +133,17 @@ class FramePainter {
         glyphs_.bee(p.x, p.y, beePixels(now), beeHeading(history));
     }
 
-    void bird(std::span<const sim::Snapshot> history) {
+    /// The birds; when the bee hides, the hiding marker round the bird nearest to it (the one in its cell).
+    void birds(std::span<const sim::Snapshot> history) {
         const sim::Snapshot& now = history.back();
-        const sim::Vec2 p = r_.toPixel(now.bird);
         const double radius = now.birdRadius / now.cellSize * l_.cellPixels;
-        glyphs_.bird(p.x, p.y, radius, birdHeading(history));
-        if (now.hidden) hidingMarker(p, radius);
+        std::size_t nearest = 0;
+        for (std::size_t b = 0; b < now.birds.size(); ++b) {
+            const sim::Vec2 p = r_.toPixel(now.birds[b]);
+            glyphs_.bird(p.x, p.y, radius, birdHeading(history, b));
+            if ((now.birds[b] - now.bee).norm() < (now.birds[nearest] - now.bee).norm()) nearest = b;
+        }
+        if (now.hidden && !now.birds.empty()) hidingMarker(r_.toPixel(now.birds[nearest]), radius);
     }
 
     /// Rain darkens the ground (under the bee and the bird); the drops fall over everything.
@@ -175,10 +184,13 @@ class FramePainter {
     int px(double reference) const { return static_cast<int>(std::lround(reference * l_.unit)); }
     draw::Font font(double scale, int thickness = 1) const { return {scale * l_.unit, l_.unit < 0.6 ? 1 : thickness}; }
 
-    void birdRegion() {
-        const auto& sc = r_.scenario();
+    void birdRegions() {
+        for (const sim::Bird& bird : r_.scenario().birds) birdRegion(bird);
+    }
+
+    void birdRegion(const sim::Bird& bird) {
         const draw::Rgb edge = draw::shade(s_.birdRegion, 0.9);
-        for (const sim::Cell& c : sc.birdRegion) {
+        for (const sim::Cell& c : bird.region) {
             const cv::Rect cell = cellRect(c);
             draw::tint(image_, cell, s_.birdRegion, s_.birdRegionAlpha);
             // Diagonal hatching, clipped to the cell.
@@ -193,11 +205,11 @@ class FramePainter {
         }
         // Outline the region: the cell edges that no neighbour in the region shares.
         const int thickness = std::max(2, px(2.5));
-        for (const sim::Cell& c : sc.birdRegion) {
+        for (const sim::Cell& c : bird.region) {
             const cv::Rect r = cellRect(c);
             const cv::Point tl = r.tl(), tr{r.x + r.width, r.y}, bl{r.x, r.y + r.height}, br = r.br();
             auto edgeTo = [&](sim::Cell n, cv::Point a, cv::Point b) {
-                if (!sc.inBirdRegion(n)) cv::line(image_, a, b, draw::bgr(edge), thickness, cv::LINE_AA);
+                if (!bird.roams(n)) cv::line(image_, a, b, draw::bgr(edge), thickness, cv::LINE_AA);
             };
             edgeTo({c.x, c.y + 1}, tl, tr);
             edgeTo({c.x, c.y - 1}, bl, br);
@@ -285,7 +297,9 @@ void FramePainter::classChips(const std::string& current, int x, int y, int righ
 void FramePainter::legend(int bottom) {
     const auto& sc = r_.scenario();
     const int x0 = l_.panel.x + px(22), columnWidth = (l_.panel.width - 2 * px(22)) / 2;
-    const int rowHeight = px(30), icon = px(11), others = 5;
+    const int rowHeight = px(30), icon = px(11);
+    const bool hedges = !sc.obstacles.empty();
+    const int others = 5 + (hedges ? 1 : 0);
     const int rows = std::max(static_cast<int>(sc.flowers.size()), others);
     const int top = bottom - px(14) - rows * rowHeight;
     const draw::Font f = font(0.48);
@@ -313,6 +327,7 @@ void FramePainter::legend(int bottom) {
                      draw::bgr(draw::mix(s_.cellEven, s_.birdRegion, 0.45)), 1, cv::LINE_AA);
         cv::rectangle(image_, sw, draw::bgr(draw::shade(s_.birdRegion, 0.9)), std::max(1, px(2)));
     });
+    if (hedges) item(1, other++, "obstacle", [&](double x, double y) { glyphs_.hedge(x, y, icon); });
     item(1, other++, "bee's trail", [&](double x, double y) {
         for (int k = 0; k < 4; ++k) {
             const double t = k / 4.0;
@@ -323,7 +338,7 @@ void FramePainter::legend(int bottom) {
         }
     });
     item(1, other++, "rain", [&](double x, double y) { glyphs_.cloud(x, y, icon, true); });
-    POPLAR_ASSERT(other == others, "the legend's second column has five marks");
+    POPLAR_ASSERT(other == others, "the legend's second column has one row per mark");
 }
 
 void FramePainter::hud(const sim::Snapshot& now) {
@@ -481,7 +496,7 @@ draw::Image FrameRenderer::draw(std::span<const sim::Snapshot> history) const {
     const bool raining = history.back().raining;
     if (raining) painter.rainTint();
     painter.bee(history);
-    painter.bird(history);
+    painter.birds(history);
     if (raining) painter.rainDrops(history.back());
     painter.hud(history.back());
     return draw::fromMat(image);

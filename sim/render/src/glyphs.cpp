@@ -165,6 +165,20 @@ void Glyphs::sun(double x, double y, double r) {
     draw::disc(image_, x, y, r, colour);
 }
 
+void Glyphs::hedge(double x, double y, double r) {
+    const cv::Rect square(cvRound(x - r), cvRound(y - r), cvRound(2 * r), cvRound(2 * r));
+    cv::rectangle(image_, square, draw::bgr(draw::shade(s_.hedge, 0.7)), cv::FILLED);
+    // Round bushes in three rows, darker below, lighter on top: a fixed pattern scaled to the square.
+    for (int row = 0; row < 3; ++row)
+        for (int k = 0; k < 3 + row % 2; ++k) {
+            const double bx = x - r + (k + (row % 2 == 0 ? 0.5 : 0.0)) * (2 * r / 3);
+            const double by = y - r + (row + 0.5) * (2 * r / 3);
+            draw::disc(image_, bx, by, 0.42 * r, draw::shade(s_.hedge, 0.85 + 0.1 * row));
+            draw::disc(image_, bx - 0.1 * r, by - 0.1 * r, 0.22 * r, draw::shade(s_.hedge, 1.15));
+        }
+    cv::rectangle(image_, square, draw::bgr(draw::shade(s_.hedge, 0.55)), std::max(1, cvRound(r / 12)), cv::LINE_AA);
+}
+
 void Glyphs::cloud(double x, double y, double r, bool drops) {
     const draw::Rgb colour{150, 160, 178};
     if (drops)

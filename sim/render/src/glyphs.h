@@ -1,5 +1,5 @@
 #pragma once
-// The marks a frame is made of (flowers, bee, bird, weather and action icons), drawn at any size so that the
+// The marks a frame is made of (flowers, bee, bird, hedge, weather and action icons), drawn at any size so that the
 // garden and the legend use the same pictures. Internal to poplar::render.
 
 #include <opencv2/core.hpp>
@@ -21,6 +21,8 @@ class Glyphs {
     void bee(double x, double y, double r, double heading);
     /// The bird seen from above: body radius r, facing `heading`.
     void bird(double x, double y, double r, double heading);
+    /// A hedge filling the square of half-side r around (x, y): an obstacle cell.
+    void hedge(double x, double y, double r);
     void sun(double x, double y, double r);
     void cloud(double x, double y, double r, bool drops);
     void ring(double x, double y, double r, draw::Rgb colour);

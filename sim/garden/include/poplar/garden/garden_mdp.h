@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The planner's abstract view of a garden scenario: the terminating labeled MDP of docs/garden.md (actions N,
-/// S, E, W, T, stop; hiding; battery; weather; labels), reachable part only.
+/// S, E, W, T, stop; hiding; battery; weather; labels; several birds, obstacles), reachable part only.
 
 #include <cstdint>
 #include <optional>
@@ -24,10 +24,13 @@ struct Weather {
 /// One abstract garden state (not the termination state).
 struct GardenState {
     Cell bee;
-    Cell bird;
+    std::vector<Cell> birds;  ///< one cell per bird, in the scenario's order
     Weather weather;
     int battery = 0;
     friend bool operator==(const GardenState&, const GardenState&) = default;
+
+    /// Whether some bird is in the bee's cell (the bee hides, and no flower is seen).
+    bool birdOnBee() const;
 };
 
 /// The abstract garden MDP with its state encoding (for the simulator to map observed states to MDP states).
@@ -40,8 +43,10 @@ class GardenMdp {
     /// the MDP, counted before it is allocated, would take more than `maxBytes` (estimateBytes).
     explicit GardenMdp(const Scenario& scenario, std::uint64_t maxBytes = UINT64_MAX);
 
-    /// The bytes an MDP of these sizes takes: the sparse model, a label and a state name per state.
-    static std::uint64_t estimateBytes(std::uint64_t states, std::uint64_t rows, std::uint64_t transitions);
+    /// The bytes an MDP of these sizes with `birds` birds takes: the sparse model, a label and a state name per
+    /// state (and, with several birds, the state's bird cells).
+    static std::uint64_t estimateBytes(std::uint64_t states, std::uint64_t rows, std::uint64_t transitions,
+                                       std::uint64_t birds = 1);
 
     const planner::LabeledMdp& mdp() const { return mdp_; }
     /// The MDP state of an abstract state, if it is reachable.
@@ -51,21 +56,24 @@ class GardenMdp {
         POPLAR_ASSERT(id < states_.size(), "GardenMdp::state of the terminal state or out of range");
         return states_[id];
     }
-    /// The labels of an abstract state per the spec (flower under the bee, dry, bird elsewhere).
+    /// The labels of an abstract state per the spec (flower under the bee, dry, no bird in the bee's cell).
     static planner::Label labelOf(const Scenario& scenario, const GardenState& s);
-    /// A readable name such as "bee(0,0) bird(3,1) D0 b12".
+    /// A readable name such as "bee(0,0) bird(3,1) D0 b12" (one "bird(x,y)" per bird).
     static std::string nameOf(const GardenState& s);
 
   private:
-    // The encoding is initialised before mdp_, which build() fills in.
-    int width_ = 0, height_ = 0, dryCount_ = 0, rainCount_ = 0, battery_ = 0, regionCount_ = 0;
-    std::vector<int> regionIndex_;         // per cell (x + width * y): index in the bird region or -1
-    std::vector<GardenState> states_;      // per non-terminal MDP state
-    std::vector<planner::StateId> index_;  // dense key -> state id or kNoState
+    // The encoding is initialised before mdp_, which build() fills in. A state's dense key is the mixed-radix
+    // number (bee cell, each bird's index in its region, weather, battery), the bee cell most significant.
+    int width_ = 0, height_ = 0, dryCount_ = 0, rainCount_ = 0, battery_ = 0;
+    std::vector<std::vector<int>> regionIndex_;  // per bird, per cell (x + width * y): index in its region or -1
+    std::vector<std::vector<Cell>> regions_;     // per bird, its region's cells
+    std::vector<GardenState> states_;            // per non-terminal MDP state
+    std::vector<planner::StateId> index_;        // dense key -> state id or kNoState
     planner::LabeledMdp mdp_;
 
     planner::LabeledMdp build(const Scenario& scenario, std::uint64_t maxBytes);
     std::uint64_t key(const GardenState& s) const;  // s must be in range (see inRange)
+    GardenState decode(std::uint64_t key) const;
     bool inRange(const GardenState& s) const;
 };
 

@@ -1,13 +1,13 @@
 #pragma once
 /// \file
 /// The policy executor: runs a product policy on the Box2D garden, the "real system". It never reads the
-/// planner's transition tables: it samples the bee's actuation, the bird, the weather and the wind from the
-/// scenario's primitive parameters (sim.intended / bee.intended, bird region, rain arrays, sim.wind), reads the
-/// bee's and the bird's cells and the flower under the bee off the physics, and uses the planner's model only to
+/// planner's transition tables: it samples the bee's actuation, the birds, the weather and the wind from the
+/// scenario's primitive parameters (sim.intended / bee.intended, birds' regions, rain arrays, sim.wind), reads the
+/// bee's and the birds' cells and the flower under the bee off the physics, and uses the planner's model only to
 /// name the observed abstract state (GardenMdp::find and the product's (s, q) -> x map) and ask the policy.
 ///
 /// One rollout (index i, all randomness from CounterRng(seed, i), in this order):
-/// 1. Reset a world slot (bee and bird at their start cells, dry for 0 steps, full battery); the mixture
+/// 1. Reset a world slot (bee and birds at their start cells, dry for 0 steps, full battery); the mixture
 ///    component is drawn (RolloutPolicy::drawComponent); the start label is read off the physics and
 ///    q = delta(initial, L(s0)).
 /// 2. Each decision: the observed state (cells off the physics, weather and battery from the bookkeeping) is
@@ -15,12 +15,12 @@
 ///    the off-model flag, as if the bee landed. Otherwise the policy picks a row (RolloutPolicy::choose). `stop`
 ///    ends the rollout with the class of q. Any other action costs one battery step and draws, in order: the
 ///    realised move (N/S/E/W only: one uniform; intended with p = scenario.simIntended(), each perpendicular move
-///    and staying (1 - p)/3; T always stays), the bird's next cell (one draw, uniform over staying and the
-///    4-neighbours inside its region), the weather (one uniform: from Dk rain starts with rain.start[k], else
-///    D(k+1); from Rj it stops with rain.stop[j], else R(j+1); counters saturate at the arrays' last index), the
-///    wind (WindField::sample: one uniform when sim.wind is on). The world flies the step; then the cells are read
-///    off the physics, the label is the flowers under the bee's centre when dry and the bird is not in the bee's
-///    cell, and q = delta(q, label).
+///    and staying (1 - p)/3; T always stays), each bird's next cell in order (one draw per bird, uniform over
+///    staying and the 4-neighbours inside its region), the weather (one uniform: from Dk rain starts with
+///    rain.start[k], else D(k+1); from Rj it stops with rain.stop[j], else R(j+1); counters saturate at the arrays'
+///    last index), the wind (WindField::sample: one uniform when sim.wind is on). The world flies the step; then the
+///    cells are read off the physics, the label is the flowers under the bee's centre when dry and no bird is in the
+///    bee's cell, and q = delta(q, label).
 ///
 /// A worker owns one GardenWorld of `slots` slots and runs up to that many rollouts in lockstep, refilling a slot
 /// with the next index when its rollout ends. Slots are physically independent (docs/simulator.md), so a

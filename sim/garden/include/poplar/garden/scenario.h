@@ -3,6 +3,7 @@
 /// A garden scenario as read from its YAML file: the constant description shared by the planner's abstract
 /// model and the Box2D simulator. Plain data; loadScenario validates it.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,16 @@ struct FlowerKind {
     std::string name;
     std::vector<Cell> cells;
 };
+
+/// A bird: it starts in `start` and roams `region`, each step staying or moving to a 4-neighbour in the region.
+struct Bird {
+    Cell start;
+    std::vector<Cell> region;
+    bool roams(Cell c) const;
+};
+
+/// At most this many birds (each one multiplies the abstract states by its region's size).
+inline constexpr std::size_t kMaxBirds = 8;
 
 /// Deliberate model mismatch for validation studies: a force field on the bee.
 struct WindConfig {
@@ -49,11 +60,11 @@ struct Scenario {
     int width = 5;
     int height = 4;
     std::vector<FlowerKind> flowers;  ///< in file order; each kind is a proposition
+    std::vector<Cell> obstacles;      ///< cells the bee cannot enter (a move into one leaves it where it is)
     Cell beeStart;
     int battery = 12;
-    double intended = 1.0;  ///< probability of the intended move
-    Cell birdStart;
-    std::vector<Cell> birdRegion;
+    double intended = 1.0;          ///< probability of the intended move
+    std::vector<Bird> birds;        ///< in file order (the `bird:` key is one bird)
     std::vector<double> rainStart;  ///< start[k]: chance rain starts after k dry steps
     std::vector<double> rainStop;   ///< stop[j]: chance rain stops after j rainy steps
     std::string preferences;        ///< PDFA file, resolved against the scenario's folder
@@ -65,7 +76,13 @@ struct Scenario {
     double simIntended() const { return sim.intended.value_or(intended); }
     /// Flower kind index at cell c, or -1 (at most one kind per cell).
     int flowerAt(Cell c) const;
+    /// Whether c lies in some bird's region.
     bool inBirdRegion(Cell c) const;
+    /// The birds' start cells, in order.
+    std::vector<Cell> birdStarts() const;
+    bool isObstacle(Cell c) const;
+    /// Whether the bee can be in cell c: inside the grid and not an obstacle.
+    bool isOpen(Cell c) const;
 };
 
 /// Reads and validates a scenario file (format: docs/scenario-format.md). Throws InputError naming the file, line

@@ -4,6 +4,7 @@
 /// GardenWorld::fillSnapshot writes the geometry; the executor writes the abstract bookkeeping.
 
 #include <string>
+#include <vector>
 
 #include "poplar/garden/vec2.h"
 
@@ -11,15 +12,15 @@ namespace poplar::sim {
 
 struct Snapshot {
     // Geometry (GardenWorld::fillSnapshot).
-    Vec2 bee;               ///< bee centre, metres from the garden's south-west corner
-    Vec2 beeVelocity;       ///< metres per second
-    Vec2 bird;              ///< bird centre, metres
-    double beeRadius = 0;   ///< metres
-    double birdRadius = 0;  ///< metres
-    double cellSize = 1;    ///< metres per cell
-    int width = 0;          ///< cells
-    int height = 0;         ///< cells
-    double time = 0;        ///< simulated seconds since the slot was reset
+    Vec2 bee;                 ///< bee centre, metres from the garden's south-west corner
+    Vec2 beeVelocity;         ///< metres per second
+    std::vector<Vec2> birds;  ///< bird centres, metres, in the scenario's order
+    double beeRadius = 0;     ///< metres
+    double birdRadius = 0;    ///< metres
+    double cellSize = 1;      ///< metres per cell
+    int width = 0;            ///< cells
+    int height = 0;           ///< cells
+    double time = 0;          ///< simulated seconds since the slot was reset
 
     // Abstract bookkeeping (the executor).
     int step = 0;     ///< decision steps taken
@@ -28,7 +29,7 @@ struct Snapshot {
     std::string pdfaState;   ///< name of the preference automaton's state
     std::string className;   ///< name of that state's preference class
     std::string actionName;  ///< the action being executed ("" before the first)
-    bool hidden = false;     ///< the bee hides from the bird (same cell)
+    bool hidden = false;     ///< the bee hides from a bird (same cell)
 };
 
 }  // namespace poplar::sim
