@@ -144,6 +144,21 @@ TEST_CASE("Physics transitions are the garden MDP's, with its probabilities", "[
     }
 }
 
+TEST_CASE("Physics transitions with a hedge of Box2D boxes and with two birds are the garden MDP's",
+          "[physics-semantics]") {
+    for (const char* file : {"scenarios/garden-hedge.yaml", "scenarios/garden-two-birds.yaml"}) {
+        INFO(file);
+        const PlannedGarden g(poplar::test::repositoryScenario(file));
+        const Observations obs = observe(g, g.scenario, 3000);
+        CHECK(obs.transitions > 20'000);
+        CHECK(obs.impossible == 0);
+        const std::vector<double> p = fitPValues(g, obs);
+        INFO(p.size() << " pairs tested");
+        CHECK(p.size() >= 10);
+        CHECK(rejections(p) == 0);
+    }
+}
+
 TEST_CASE("The frequency test notices a simulator that actuates differently from the model", "[physics-semantics]") {
     const PlannedGarden& g = PlannedGarden::stochastic();  // the planner assumes bee.intended = 0.7
     poplar::sim::Scenario clumsy = g.scenario;
