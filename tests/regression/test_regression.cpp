@@ -454,6 +454,45 @@ TEST_CASE("Regression: --update rewrites only the expect section, and the rewrit
     }
 }
 
+TEST_CASE("Regression: expect: may come first and --update keeps every other line with its comments", "[regression]") {
+    const ScratchFolder scratch;
+    const std::string tiny = readFile(repositoryPath("scenarios/garden-tiny.yaml"));
+    const std::string moved = replacedOnce(tiny, "rain: {start: [0.5]", "rain: {start: [0.75]");
+    const std::size_t expectAt = moved.find("\nexpect:\n") + 1;
+    // The section first (as a tool that sorts keys might leave it), between comments; the garden after it.
+    const std::string before = "# expectations first\n";
+    const std::string after = "\n# the garden follows\n\n" + moved.substr(0, expectAt);
+    const std::string text = before + moved.substr(expectAt) + after;
+    const std::string file = scratch.write("first.yaml", text);
+
+    const RegressionCase c = loadRegressionCase(file, kGardenFormat);
+    const Observed observed = observe(c);
+    CHECK(failedChecks(compare(c, observed)) ==
+          std::vector<std::string>{"expect.policies[0].value", "expect.policies[0].outcomes",
+                                   "expect.policies[1].value", "expect.policies[1].outcomes"});
+    const ExpectationsUpdate u = updateExpectations(c, observed);
+    CHECK(u.changes.size() == 8);
+    const std::string rewritten = withExpectSection(c.text, file, renderExpectSection(u.expectations));
+    REQUIRE(rewritten.size() > before.size() + after.size());
+    CHECK(rewritten.substr(0, before.size()) == before);
+    CHECK(rewritten.substr(rewritten.size() - after.size()) == after);
+    const std::string section = rewritten.substr(before.size(), rewritten.size() - before.size() - after.size());
+    CHECK(section == renderExpectSection(u.expectations));
+    CHECK_THAT(section, Catch::Contains("outcomes: {p1: 0.0625, p2: 0, p3: 0.9375, p4: 0}"));
+    scratch.write("first.yaml", rewritten);
+    CHECK(runFile(file).failures() == 0);
+
+    SECTION("a section in the middle: the lines before and after it stay") {
+        const std::size_t simAt = moved.find("\nsim: ") + 1;
+        const std::string head = moved.substr(0, simAt), sim = moved.substr(simAt, expectAt - simAt);
+        const std::string middle = scratch.write("middle.yaml", head + moved.substr(expectAt) + "# sim\n" + sim);
+        const RegressionCase m = loadRegressionCase(middle, kGardenFormat);
+        const ExpectationsUpdate um = updateExpectations(m, observe(m));
+        CHECK(withExpectSection(m.text, middle, renderExpectSection(um.expectations)) ==
+              head + renderExpectSection(um.expectations) + "# sim\n" + sim);
+    }
+}
+
 TEST_CASE("Regression: bad expectations are InputErrors naming file, line and key", "[regression]") {
     const planner::Pdfa pdfa = planner::loadPdfa(repositoryPath("scenarios/garden.pdfa.yaml"));
     const std::string head = "name: x\n";  // line 1; `expect:` is line 2
@@ -494,9 +533,9 @@ TEST_CASE("Regression: bad expectations are InputErrors naming file, line and ke
           "my.yaml:4: expect.validation[0].verdict: expected PASS or FAIL, got 'pass'");
     CHECK(error("expect:\n  validation:\n    - {engine: model, seed: \"1\", rollouts: 10, verdict: PASS}\n") ==
           "my.yaml:4: expect.validation[0].seed: expected a non-negative integer, got '1'");
-    CHECK(error("expect:\n  model: {mdp_states: 3}\nsim: {}\n") ==
-          "my.yaml:2: expect: must be the last top-level section (an update rewrites the file from `expect:` to its "
-          "end), but `sim` follows it");
+    CHECK(error("expect:\n  model: {mdp_states: 3}\nsim: {}\n") == "no error");  // any position
+    CHECK(error("expect:\n  model: {mdp_states: 3}\n  policies: [{weights: [1, 1, 1, 1]}]\nsim: {}\n") ==
+          "my.yaml:4: expect.policies[0]: needs `value` or `outcomes` (or both)");
     CHECK(error("expect:\n") ==
           "my.yaml:2: expect: expected a mapping with at least one of model, policies, front, validation");
     CHECK(error("expect:\n  mode1: {}\n") ==

@@ -210,23 +210,33 @@ ValidationExpectation readValidation(const Parser& p, const YAML::Node& n, const
     return out;
 }
 
-/// The top-level `expect` key and its value, checked to be the last top-level key at the start of its line.
-std::optional<std::pair<YAML::Node, YAML::Node>> locate(const YAML::Node& root, const std::string& source) {
+/// The top-level `expect` key and its value, checked to start its line, and the line of the top-level key after it
+/// (0 when it is the last).
+struct Located {
+    YAML::Node key, value;
+    int nextKeyLine = 0;
+};
+
+std::optional<Located> locate(const YAML::Node& root, const std::string& source) {
     if (!root.IsMap()) return std::nullopt;
-    std::optional<std::pair<YAML::Node, YAML::Node>> found;
+    std::optional<Located> found;
     for (const auto& entry : root) {
-        if (found)
-            throw base::InputError(
-                base::SourceLocation{source, found->first.Mark().line + 1, "expect"},
-                "must be the last top-level section (an update rewrites the file from `expect:` to its "
-                "end), but `" +
-                    entry.first.Scalar() + "` follows it");
-        if (entry.first.IsScalar() && entry.first.Scalar() == "expect") found.emplace(entry.first, entry.second);
+        if (found) {
+            found->nextKeyLine = entry.first.Mark().line + 1;
+            break;
+        }
+        if (entry.first.IsScalar() && entry.first.Scalar() == "expect") found = Located{entry.first, entry.second};
     }
-    if (found && found->first.Mark().column != 0)
-        throw base::InputError(base::SourceLocation{source, found->first.Mark().line + 1, "expect"},
+    if (found && found->key.Mark().column != 0)
+        throw base::InputError(base::SourceLocation{source, found->key.Mark().line + 1, "expect"},
                                "must start its line (a block-style top-level section)");
     return found;
+}
+
+/// A blank line, or a comment starting in column 0: such lines after a section belong to what follows it.
+bool isTopLevelFiller(std::string_view line) {
+    const std::size_t first = line.find_first_not_of(" \t\r\n");
+    return first == std::string_view::npos || (first == 0 && line[0] == '#');
 }
 
 }  // namespace
@@ -275,9 +285,22 @@ double ValidationExpectation::alphaValue() const { return alpha ? alpha->value :
 std::optional<ExpectSection> findExpectSection(const std::string& yamlText, const std::string& sourceName) {
     const auto found = locate(base::parseYaml(yamlText, sourceName), sourceName);
     if (!found) return std::nullopt;
+    std::vector<std::size_t> lineStart{0};  // lineStart[i]: offset of line i + 1; the last entry is the text's end
+    for (std::size_t at = yamlText.find('\n'); at != std::string::npos; at = yamlText.find('\n', at + 1))
+        if (at + 1 < yamlText.size()) lineStart.push_back(at + 1);
+    lineStart.push_back(yamlText.size());
+    const int lines = static_cast<int>(lineStart.size()) - 1;
     ExpectSection section;
-    section.line = found->first.Mark().line + 1;
-    for (int line = 1; line < section.line; ++line) section.offset = yamlText.find('\n', section.offset) + 1;
+    section.line = found->key.Mark().line + 1;
+    section.offset = lineStart[section.line - 1];
+    // The section ends before the next top-level key, or at the end of the text, less the blank lines and
+    // column-0 comments just before that point (they head the next section, or end the file).
+    int end = found->nextKeyLine != 0 ? found->nextKeyLine : lines + 1;
+    const auto lineText = [&](int line) {
+        return std::string_view(yamlText).substr(lineStart[line - 1], lineStart[line] - lineStart[line - 1]);
+    };
+    while (end - 1 > section.line && isTopLevelFiller(lineText(end - 1))) --end;
+    section.end = lineStart[end - 1];
     return section;
 }
 
@@ -286,13 +309,13 @@ std::optional<Expectations> parseExpectations(const std::string& yamlText, const
     const auto found = locate(base::parseYaml(yamlText, sourceName), sourceName);
     if (!found) return std::nullopt;
     const Parser p(sourceName, pdfa, order);
-    const YAML::Node& n = found->second;
+    const YAML::Node& n = found->value;
     if (!n.IsMap() || n.size() == 0)
-        p.fail(found->first, "expect", "expected a mapping with at least one of model, policies, front, validation");
+        p.fail(found->key, "expect", "expected a mapping with at least one of model, policies, front, validation");
     const YamlMap f(p, n, "expect", {"model", "policies", "front", "validation"});
     Expectations e;
     e.file = sourceName;
-    e.line = found->first.Mark().line + 1;
+    e.line = found->key.Mark().line + 1;
     e.order = order;
     if (const YAML::Node m = f.get("model")) e.sizes = readModel(p, m);
     if (const YAML::Node ps = f.get("policies")) {

@@ -135,7 +135,8 @@ std::string renderExpectSection(const Expectations& e) {
 }
 
 std::string withExpectSection(const std::string& text, const std::string& sourceName, const std::string& section) {
-    if (const auto found = findExpectSection(text, sourceName)) return text.substr(0, found->offset) + section;
+    if (const auto found = findExpectSection(text, sourceName))
+        return text.substr(0, found->offset) + section + text.substr(found->end);
     const bool needsNewline = !text.empty() && text.back() != '\n';
     return text + (needsNewline ? "\n" : "") + section;
 }

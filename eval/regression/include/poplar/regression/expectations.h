@@ -3,7 +3,7 @@
 /// The `expect:` section of a scenario file: the results a regression run must reproduce (docs/regression.md).
 ///
 /// ```yaml
-/// expect:                      # must be the last top-level section of the file
+/// expect:                      # a top-level section, anywhere in the file, starting its line
 ///   model: {mdp_states: 10460, mdp_transitions: 280643, product_states: 36649, product_transitions: 946467}
 ///   policies:                  # one solve per weight vector (one weight per objective, normalised)
 ///     - weights: [0.25, 0.25, 0.25, 0.25]
@@ -141,15 +141,18 @@ struct Expectations {
     std::vector<ValidationExpectation> validations;
 };
 
-/// Where the `expect:` section starts in a scenario's text.
+/// Where the `expect:` section is in a scenario's text: the bytes [offset, end).
 struct ExpectSection {
     int line = 0;            ///< 1-based line of `expect:`
     std::size_t offset = 0;  ///< byte offset of the start of that line
+    /// Byte offset just past the section: the start of the line of the next top-level key (or the end of the text),
+    /// less the blank lines and column-0 comments right before it, which belong to what follows.
+    std::size_t end = 0;
 };
 
-/// Finds the top-level `expect:` key of scenario YAML text. Throws InputError naming the file and line unless it
-/// is the last top-level key and starts its line (block style), since an update replaces the text from that line
-/// to the end of the file. No section: nullopt.
+/// Finds the top-level `expect:` key of scenario YAML text, in any position among the top-level keys. Throws
+/// InputError naming the file and line unless it starts its line (block style), since an update replaces the
+/// section's lines. No section: nullopt.
 std::optional<ExpectSection> findExpectSection(const std::string& yamlText, const std::string& sourceName);
 
 /// Parses the `expect:` section of scenario YAML text read from `sourceName`, against the scenario's PDFA

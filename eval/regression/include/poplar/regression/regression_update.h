@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// `poplar regress --update`: rewrites a scenario's expectations from what a run observed, for deliberate
-/// changes. Only the `expect:` section changes (it is the last top-level section, so the text from its line to the
-/// end of the file is replaced); everything above it, comments included, stays byte for byte. Within the section,
+/// changes. Only the `expect:` section changes (the lines from `expect:` to the next top-level key or the end of
+/// the file, without the blank lines and column-0 comments just before that point); everything else, comments
+/// included, stays byte for byte, wherever the section is. Within the section,
 /// entries that still hold keep the text they were written with; comments inside the section are not kept.
 
 #include <string>
@@ -35,8 +36,8 @@ ExpectationsUpdate updateExpectations(const RegressionCase& c, const Observed& o
 /// entry's `order` is written when the file wrote it (or defaultExpectations did).
 std::string renderExpectSection(const Expectations& e);
 
-/// `text` with its `expect:` section (from its line to the end) replaced by `section`, or with `section` appended
-/// when it has none. Throws InputError when the section is not the last top-level one.
+/// `text` with its `expect:` section (ExpectSection) replaced by `section`, or with `section` appended when it has
+/// none. Throws InputError when the section does not start its line.
 std::string withExpectSection(const std::string& text, const std::string& sourceName, const std::string& section);
 
 }  // namespace poplar::eval
