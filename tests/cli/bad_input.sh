@@ -89,10 +89,12 @@ mkdir -p "$work/foreign"
 echo "someone's notes" >"$work/foreign/notes.txt"
 echo "a file" >"$work/afile"
 
-# Usage: unknown command, flag, missing command.
-bad "unknown command 'frobnicate' (the commands are plan, export" frobnicate
-bad "A subcommand is required"
-bad "The following argument was not expected: --bogus" plan --bogus "$small" "$out"
+# Usage: unknown command, flag, missing command or value; CLI11's errors in poplar's format, before any work.
+early "unknown command 'frobnicate' (the commands are plan, export" frobnicate
+early "poplar: error: A subcommand is required (poplar --help lists the options)"
+early "poplar: error: The following argument was not expected: --bogus (poplar plan --help lists the options)" plan --bogus "$small" "$out"
+early "poplar: error: --seed: 1 required UINT missing" simulate "$small" "$out" --seed
+early "poplar: error: --random: Value x not in range 0 to 100000 (poplar validate --help" validate "$small" --random x "$out"
 # Ranges and choices.
 bad "--epsilon: Value 2 not in range" plan "$small" --epsilon 2 "$out"
 bad "--random: Value 100001 not in range 0 to 100000" plan "$small" --random 100001 "$out"
@@ -123,12 +125,32 @@ fi
 # A PDFA proposition the model lacks (a typo: tulp for tulip) would never be true.
 sed 's/tulip/tulp/g' "$pdfa" >"$inputs/typo.pdfa.yaml"
 bad "typo.pdfa.yaml:4: propositions: proposition 'tulp' does not occur in the model, whose propositions are tulip, orchid, daisy" plan "$small" --pdfa "$inputs/typo.pdfa.yaml" "$out"
-# Weights.
-bad "--weights: '1,2' has 2 weights but there are 4 objectives" plan "$small" --weights 1,2 "$out"
-bad "--weights: the weights '0,0,0,0' do not sum to a positive number" plan "$small" --weights 0,0,0,0 "$out"
-bad "--weights: 'x' in '1,x,1,1' is not a number" plan "$small" --weights 1,x,1,1 "$out"
-bad "--weights: 'inf' in '1,inf,1,1' is not a number" plan "$small" --weights 1,inf,1,1 "$out"
-bad "--weights: weight -1 is negative" plan "$small" --weights 1,-1,1,1 "$out"
+# Weights: checked against the PDFA before any work.
+early "--weights: '1,2' has 2 weights but there are 4 objectives" plan "$small" --weights 1,2 "$out"
+early "--weights: the weights '0,0,0,0' do not sum to a positive number" plan "$small" --weights 0,0,0,0 "$out"
+early "--weights: 'x' in '1,x,1,1' is not a number" plan "$small" --weights 1,x,1,1 "$out"
+early "--weights: 'inf' in '1,inf,1,1' is not a number" plan "$small" --weights 1,inf,1,1 "$out"
+early "--weights: weight -1 is negative" plan "$small" --weights 1,-1,1,1 "$out"
+early "--weights: '1,1,1,1' has 4 weights but there are 6 objectives" plan "$small" --order strong --weights 1,1,1,1 "$out"
+# Options that the PDFA alone refutes fail before the MDP is built: on a garden whose MDP --max-memory 1 refuses,
+# the error is about the option, not the memory.
+refused=("$garden" --max-memory 1)
+early "--weights: '1,2' has 2 weights but there are 4 objectives" plan "${refused[@]}" --weights 1,2 "$out"
+early "--weights: '1,2' has 2 weights" simulate "${refused[@]}" --weights 1,2 "$out"
+early "--weights: '1,2' has 2 weights" validate "${refused[@]}" --weights 1,2 "$out"
+early "--weights: '1,2' has 2 weights" render "${refused[@]}" --weights 1,2 --out "$work/never/a.mp4"
+early "--weights: '1,2' has 2 weights" compare "${refused[@]}" --weights 1,2 --weights 1,1,1,1
+early "--policy 3: the plan has only 2 random policies" simulate "${refused[@]}" --random 2 --policy 3 "$out"
+early "--policy 3: the plan has only 2 random policies" validate "${refused[@]}" --random 2 --policy 3 "$out"
+early "--policy 2: the plan has only 1 weights policies" render "${refused[@]}" --policy 2 --out "$work/never/a.mp4"
+early "--policy 3: the plan has only 2 random policies" compare "${refused[@]}" --random 2 --policy 1 --policy 3
+early "--policy K indexes one kind of policy: give exactly one of --weights, --random, --front (the plan has 1 weights, the front's vertex)" simulate "${refused[@]}" --weights 1,1,1,1 --front --policy 1 "$out"
+early "the plan has 3 policies (1 weights, 2 random): choose one with --policy K" simulate "${refused[@]}" --weights 1,1,1,1 --random 2 "$out"
+early "the plan has several policies (2 random, the front's vertex): choose one" render "${refused[@]}" --random 2 --front --out "$work/never/a.mp4"
+early "--mixture: '0.5,0.5' has 2 values but there are 4 objectives" validate "${refused[@]}" --mixture 0.5,0.5 "$out"
+early "--mixture: target value 1.5 is not a probability in [0, 1]" simulate "${refused[@]}" --mixture 1.5,0,0,0 "$out"
+early "compare needs two or more policies, got 1" compare "${refused[@]}" --random 3 --policy 2
+early "--epsilon and --delta go together" validate "${refused[@]}" --epsilon 0.05 "$out"
 # Files: missing, a folder, malformed, out of range, too large.
 bad "missing.yaml: cannot open the scenario file" plan "$inputs/missing.yaml" "$out"
 bad "$inputs: is a folder, not a scenario file" plan "$inputs" "$out"

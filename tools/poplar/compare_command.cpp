@@ -39,21 +39,38 @@ struct CompareOptions {
 /// The planned policies to compare: all of the plan's, or those --policy picks from its one kind.
 std::vector<PlannedPolicy> chosen(const planner::Plan& plan, const std::vector<std::size_t>& picks) {
     std::vector<PlannedPolicy> all = plannedPolicies(plan);
-    if (!picks.empty()) {
-        for (const PlannedPolicy& p : all)
-            if (p.source != all.front().source)
-                throw base::InputError(
-                    "--policy K indexes one kind of policy: give only one of --weights, --random, --front");
-        std::vector<PlannedPolicy> picked;
-        for (std::size_t k : picks) {
-            if (k > all.size())
-                throw base::InputError("--policy " + std::to_string(k) + ": the plan has only " +
-                                       std::to_string(all.size()) + " " + all.front().source + " policies");
-            picked.push_back(all[k - 1]);
-        }
-        all = std::move(picked);
+    if (picks.empty()) return all;
+    std::vector<PlannedPolicy> picked;
+    for (std::size_t k : picks) {
+        checkPolicyNumber(sourcesOf(plan), k, false);
+        picked.push_back(all[k - 1]);
     }
-    return all;
+    return picked;
+}
+
+/// Throws InputError when fewer than two policies are to be compared.
+void checkEnough(std::size_t policies) {
+    if (policies < 2)
+        throw base::InputError("compare needs two or more policies, got " + std::to_string(policies) +
+                               ": give --weights twice or more, --random K or --front (and --policy K to pick), "
+                               "or --policy-file");
+}
+
+/// The checks of the options that need only the PDFA (before the MDP is built): the plan options, --policy K
+/// against the policies planned, and, when the count is known (no --front), that there are two or more policies.
+void checkEarly(const CompareOptions& o, const LoadedModel& model) {
+    if (!o.policies.empty() && !o.plans())
+        throw base::InputError("--policy K picks among planned policies: give --weights, --random or --front");
+    for (const std::string& file : o.policyFiles) checkPolicyFileName(file);
+    checkPlanOptions(o.plan, model);
+    const bool planned = o.plans() || o.policyFiles.empty();  // only policy files: no planned policy
+    const std::vector<PolicySource> sources = planned ? plannedSources(o.plan) : std::vector<PolicySource>{};
+    for (std::size_t k : o.policies) checkPolicyNumber(sources, k, false);
+    if (o.plan.front) return;  // the number of vertices is not known yet
+    std::size_t count = o.policies.size() + o.policyFiles.size();
+    if (o.policies.empty())
+        for (const PolicySource& s : sources) count += *s.count;
+    checkEnough(count);
 }
 
 /// The policies read from --policy-file, evaluated exactly on the plan's product; `kept` owns them.
@@ -266,11 +283,7 @@ nlohmann::json compareJson(const CompareOptions& o, const planner::Plan& plan, c
 }
 
 void run(const CompareOptions& o, const GlobalOptions& global) {
-    LoadedModel model = loadModel(o.model, [&](const LoadedModel&) {  // bad options fail before the work
-        if (!o.policies.empty() && !o.plans())
-            throw base::InputError("--policy K picks among planned policies: give --weights, --random or --front");
-        for (const std::string& file : o.policyFiles) checkPolicyFileName(file);
-    });
+    LoadedModel model = loadModel(o.model, [&](const LoadedModel& m) { checkEarly(o, m); });
     const planner::Plan plan = [&] {
         ProgressBar bar("product", global.quiet);
         // With only policy files, just the product and the objectives.
@@ -279,10 +292,7 @@ void run(const CompareOptions& o, const GlobalOptions& global) {
     std::vector<PlannedPolicy> policies = chosen(plan, o.policies);
     std::vector<planner::Policy> filePolicies;
     for (PlannedPolicy& p : fromFiles(o.policyFiles, plan, model, filePolicies)) policies.push_back(std::move(p));
-    if (policies.size() < 2)
-        throw base::InputError("compare needs two or more policies, got " + std::to_string(policies.size()) +
-                               ": give --weights twice or more, --random K or --front (and --policy K to pick), "
-                               "or --policy-file");
+    checkEnough(policies.size());
     const std::vector<PairComparison> pairs = comparePairs(policies, *model.pdfa);
     const planner::PlanRequest request = makeRequest(o.plan, model);
     const std::vector<OrderVerdicts> verdicts =

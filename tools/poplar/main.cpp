@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "command.h"
 #include "distributed.h"
@@ -19,6 +20,13 @@ std::string unknownCommand(const CLI::App& app) {
     std::string commands;
     for (const CLI::App* sub : app.get_subcommands({})) commands += (commands.empty() ? "" : ", ") + sub->get_name();
     return "poplar: error: unknown command '" + app.remaining().front() + "' (the commands are " + commands + ")";
+}
+
+/// A CLI11 parse error (unknown flag, missing or bad value) in poplar's error format, with where to find the usage.
+std::string usageError(const CLI::App& app, const CLI::ParseError& e) {
+    const std::vector<CLI::App*> parsed = app.get_subcommands();
+    const std::string help = parsed.empty() ? "poplar --help" : "poplar " + parsed.front()->get_name() + " --help";
+    return "poplar: error: " + std::string(e.what()) + " (" + help + " lists the options)";
 }
 
 }  // namespace
@@ -47,8 +55,9 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {  // the same on every rank: rank 0 prints it
         if (const std::string unknown = unknownCommand(app); !unknown.empty())
             return job.conclude(cli::kExitBadInput, unknown);
-        const int code = job.isRoot() ? app.exit(e) : e.get_exit_code();
-        return job.conclude(code == 0 ? cli::kExitOk : cli::kExitBadInput, "");
+        if (e.get_exit_code() != 0) return job.conclude(cli::kExitBadInput, usageError(app, e));
+        if (job.isRoot()) app.exit(e);  // --help
+        return job.conclude(cli::kExitOk, "");
     } catch (const cli::JobFailed& e) {  // another rank failed and reported it
         return e.code();
     } catch (const cli::VerdictFailed& e) {

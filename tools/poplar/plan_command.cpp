@@ -75,7 +75,8 @@ void writePlot(const std::filesystem::path& file, const planner::Plan& plan, con
 }
 
 void run(const PlanCommandOptions& o, const GlobalOptions& global) {
-    LoadedModel model = loadModel(o.model, [&](const LoadedModel& m) {  // a bad --out or --plot fails at once
+    LoadedModel model = loadModel(o.model, [&](const LoadedModel& m) {  // bad options fail before the work
+        checkPlanOptions(o.plan, m);
         checkOutputDir(outputDir(o.out, m.name()));
         if (!o.plot.empty()) probeWritableFolder(std::filesystem::path(o.plot).parent_path());
     });

@@ -29,13 +29,33 @@ planner::StochasticOrder orderFor(const PlanOptions& o, const LoadedModel& model
     return planner::StochasticOrder::weak;
 }
 
+std::size_t objectiveCount(const PlanOptions& o, const LoadedModel& model) {
+    return planner::makeObjectives(*model.pdfa, orderFor(o, model)).size();
+}
+
+std::size_t weightedCount(const PlanOptions& o) {
+    const bool nothingAsked = o.weights.empty() && o.random == 0 && !o.front;
+    return nothingAsked ? 1 : o.weights.size();
+}
+
+namespace {
+
+/// The weight vectors of the weighted policies, parsed against `n` objectives.
+std::vector<std::vector<double>> weightVectors(const PlanOptions& o, std::size_t n) {
+    std::vector<std::vector<double>> out;
+    for (const auto& w : o.weights) out.push_back(parseWeights(w, n));
+    if (out.size() < weightedCount(o)) out.push_back(std::vector<double>(n, 1.0 / double(n)));  // the equal weights
+    return out;
+}
+
+}  // namespace
+
+void checkPlanOptions(const PlanOptions& o, const LoadedModel& model) { weightVectors(o, objectiveCount(o, model)); }
+
 planner::PlanRequest makeRequest(const PlanOptions& o, const LoadedModel& model) {
     planner::PlanRequest r;
     r.order = orderFor(o, model);
-    const std::size_t n = planner::makeObjectives(*model.pdfa, r.order).size();
-    for (const auto& w : o.weights) r.weights.push_back(parseWeights(w, n));
-    if (o.weights.empty() && o.random == 0 && !o.front)  // nothing asked: the equal-weight policy
-        r.weights.push_back(std::vector<double>(n, 1.0 / double(n)));
+    r.weights = weightVectors(o, objectiveCount(o, model));
     r.randomCount = o.random;
     r.seed = o.seed;
     r.front = o.front;

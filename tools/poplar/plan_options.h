@@ -26,6 +26,17 @@ void addPlanOptions(CLI::App& cmd, PlanOptions& options);
 /// The order to plan for: --order when given, else the scenario's `order:`, else weak.
 planner::StochasticOrder orderFor(const PlanOptions& options, const LoadedModel& model);
 
+/// The number of objectives of the order the options plan for (known from the PDFA alone).
+std::size_t objectiveCount(const PlanOptions& options, const LoadedModel& model);
+
+/// How many weighted policies the options ask for: one per --weights, or the equal-weight one when they ask for
+/// nothing (no --weights, --random or --front).
+std::size_t weightedCount(const PlanOptions& options);
+
+/// Checks the options against the model's PDFA, before the MDP is built: the order, and each --weights against
+/// the number of objectives. Throws InputError naming the option.
+void checkPlanOptions(const PlanOptions& options, const LoadedModel& model);
+
 /// The request for these options (weights parsed against the order's number of objectives; the model's memory limit).
 planner::PlanRequest makeRequest(const PlanOptions& options, const LoadedModel& model);
 

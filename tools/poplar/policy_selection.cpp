@@ -24,20 +24,6 @@ std::vector<double> parseTarget(const std::string& text, std::size_t count) {
     return t;
 }
 
-/// A kind of policy the plan holds, and how many.
-struct Source {
-    std::string name;
-    std::size_t count = 0;
-};
-
-std::vector<Source> sourcesOf(const planner::Plan& plan) {
-    std::vector<Source> out;
-    if (!plan.weighted.empty()) out.push_back({"weights", plan.weighted.size()});
-    if (!plan.random.empty()) out.push_back({"random", plan.random.size()});
-    if (plan.front) out.push_back({"vertex", plan.front->vertices.size()});
-    return out;
-}
-
 void selectMixture(SelectedPolicy& sel, const std::string& targetText, bool memoryless) {
     const planner::Plan& plan = sel.plan;
     const planner::Front& front = *plan.front;
@@ -64,26 +50,10 @@ void selectMixture(SelectedPolicy& sel, const std::string& targetText, bool memo
 
 void selectIndexed(SelectedPolicy& sel, std::size_t requested) {
     const planner::Plan& plan = sel.plan;
-    const std::vector<Source> sources = sourcesOf(plan);
-    std::size_t total = 0;
-    std::string listing;
-    for (const Source& s : sources) {
-        total += s.count;
-        listing += (listing.empty() ? "" : ", ") + std::to_string(s.count) + " " + s.name;
-    }
-    if (requested == 0 && total != 1)
-        throw base::InputError("the plan has " + std::to_string(total) + " policies (" + listing +
-                               "): choose one with --policy K or a point with --mixture");
-    if (requested != 0 && sources.size() != 1)
-        throw base::InputError(
-            "--policy K indexes one kind of policy: give exactly one of --weights, --random, --front (the "
-            "plan has " +
-            listing + ")");
-    const Source& source = sources.front();
+    const std::vector<PolicySource> sources = sourcesOf(plan);
+    checkPolicyNumber(sources, requested, true);
+    const PolicySource& source = sources.front();
     const std::size_t k = requested == 0 ? 1 : requested;
-    if (k > source.count)
-        throw base::InputError("--policy " + std::to_string(k) + ": the plan has only " + std::to_string(source.count) +
-                               " " + source.name + " policies");
     sel.source = source.name;
     sel.index = k;
     sel.name = source.name + " " + std::to_string(k);
@@ -164,16 +134,60 @@ void addPolicySelectionOptions(CLI::App& cmd, PolicySelectionOptions& o) {
         ->check(CLI::ExistingFile);
 }
 
-void checkSelection(const PolicySelectionOptions& o) {
+std::vector<PolicySource> sourcesOf(const planner::Plan& plan) {
+    std::vector<PolicySource> out;
+    if (!plan.weighted.empty()) out.push_back({"weights", plan.weighted.size()});
+    if (!plan.random.empty()) out.push_back({"random", plan.random.size()});
+    if (plan.front) out.push_back({"vertex", plan.front->vertices.size()});
+    return out;
+}
+
+std::vector<PolicySource> plannedSources(const PlanOptions& o) {
+    std::vector<PolicySource> out;
+    if (const std::size_t weighted = weightedCount(o)) out.push_back({"weights", weighted});
+    if (o.random != 0) out.push_back({"random", o.random});
+    if (o.front) out.push_back({"vertex", std::nullopt});
+    return out;
+}
+
+void checkPolicyNumber(const std::vector<PolicySource>& sources, std::size_t k, bool one) {
+    std::size_t total = 0;
+    bool known = true;
+    std::string listing;
+    for (const PolicySource& s : sources) {
+        total += s.count.value_or(1);
+        known &= s.count.has_value();
+        listing += (listing.empty() ? "" : ", ") + (s.count ? std::to_string(*s.count) : "the front's") + " " + s.name;
+    }
+    if (k == 0 && one && (known ? total != 1 : sources.size() > 1))
+        throw base::InputError("the plan has " + (known ? std::to_string(total) : "several") + " policies (" + listing +
+                               "): choose one with --policy K or a point with --mixture");
+    if (k != 0 && sources.size() != 1)
+        throw base::InputError(
+            "--policy K indexes one kind of policy: give exactly one of --weights, --random, --front (the "
+            "plan has " +
+            listing + ")");
+    if (k != 0 && sources.front().count && k > *sources.front().count)
+        throw base::InputError("--policy " + std::to_string(k) + ": the plan has only " +
+                               std::to_string(*sources.front().count) + " " + sources.front().name + " policies");
+}
+
+void checkSelection(const PolicySelectionOptions& o, const LoadedModel& model, bool one) {
     const bool mixture = !o.mixture.empty();
     if (mixture && o.policy != 0) throw base::InputError("give either --policy or --mixture, not both");
     if (o.memoryless && !mixture) throw base::InputError("--memoryless needs --mixture");
-    if (o.policyFile.empty()) return;
-    if (!o.plan.weights.empty() || o.plan.random != 0 || o.plan.front || o.policy != 0 || mixture)
-        throw base::InputError(
-            "--policy-file runs a saved policy: give it without --weights, --random, --front, --policy and "
-            "--mixture");
-    checkPolicyFileName(o.policyFile);
+    if (!o.policyFile.empty()) {
+        if (!o.plan.weights.empty() || o.plan.random != 0 || o.plan.front || o.policy != 0 || mixture)
+            throw base::InputError(
+                "--policy-file runs a saved policy: give it without --weights, --random, --front, --policy and "
+                "--mixture");
+        checkPolicyFileName(o.policyFile);
+    }
+    checkPlanOptions(o.plan, model);
+    if (mixture)
+        parseTarget(o.mixture, objectiveCount(o.plan, model));
+    else if (o.policyFile.empty() && (one || o.policy != 0))
+        checkPolicyNumber(plannedSources(o.plan), o.policy, true);
 }
 
 planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress,

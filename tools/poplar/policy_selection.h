@@ -5,6 +5,7 @@
 // by plan --write-policies).
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,9 +74,29 @@ std::vector<PlannedPolicy> plannedPolicies(const planner::Plan& plan);
 planner::Plan planFor(const LoadedModel& model, const PlanOptions& options, const planner::ProgressFn& progress = {},
                       bool policies = true);
 
+/// A kind of policy a plan holds (its name as in "weights 2": "weights", "random" or "vertex"), and how many; no
+/// count for the front's vertices before the front is computed.
+struct PolicySource {
+    std::string name;
+    std::optional<std::size_t> count;
+};
+
+/// The kinds of policy the plan holds, with their counts.
+std::vector<PolicySource> sourcesOf(const planner::Plan& plan);
+
+/// The kinds of policy the options plan, as far as they are known before planning.
+std::vector<PolicySource> plannedSources(const PlanOptions& options);
+
+/// Throws InputError unless policy K (1-based; 0: not given) can be picked from `sources`: K needs exactly one
+/// kind of policy and at most that many; without K and with `one`, the plan must hold exactly one policy. A
+/// source without a count passes the checks that need it.
+void checkPolicyNumber(const std::vector<PolicySource>& sources, std::size_t k, bool one);
+
 /// Throws InputError when the options contradict each other (e.g. --policy with --mixture, --policy-file with
-/// planning options). Needs no model: call it before the work.
-void checkSelection(const PolicySelectionOptions& options);
+/// planning options) or the model's PDFA (the number of --weights or --mixture values, --policy K beyond the
+/// --weights or --random policies). `one`: the command runs one policy, so the options must name one. Needs only
+/// the PDFA: call it (in loadModel's early check) before the MDP is built.
+void checkSelection(const PolicySelectionOptions& options, const LoadedModel& model, bool one);
 
 /// Plans per the options and picks one policy; with --policy-file, builds only the product and reads the policy
 /// (loadPolicyFile). Expects options that passed checkSelection. Throws InputError when the options name no single

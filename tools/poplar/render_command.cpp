@@ -207,7 +207,7 @@ void run(const RenderCommandOptions& o, const GlobalOptions& global) {
     Target target;
     const LoadedModel model = loadModel(o.model, [&](const LoadedModel& m) {  // bad options fail before the work
         if (!m.scenario) throw base::InputError("render needs a garden scenario (PRISM models have no garden to draw)");
-        checkSelection(o.selection);
+        checkSelection(o.selection, m, true);
         target = targetOf(o, m, seed, width, height);
     });
     std::optional<SelectedPolicy> selected;

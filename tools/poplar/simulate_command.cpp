@@ -113,7 +113,7 @@ void run(const SimulateOptions& o, const GlobalOptions& global) {
             if (o.engine == "physics" && !m.scenario)
                 throw base::InputError(
                     "--engine physics needs a garden scenario (PRISM models can only use --engine model)");
-            checkSelection(o.selection);
+            checkSelection(o.selection, m, true);
             if (job.isRoot()) checkOutputDir(outputDir(o.out, m.name()));
         });
     });

@@ -144,7 +144,8 @@ void run(const ValidateOptions& o, const GlobalOptions& global) {
             if (o.engine == "physics" && !m.scenario)
                 throw base::InputError(
                     "--engine physics needs a garden scenario (PRISM models can only use --engine model)");
-            checkSelection(o.selection);
+            checkSelection(o.selection, m, false);
+            rolloutCount(o, m.pdfa->numClasses());
             if (job.isRoot()) checkOutputDir(outputFolder(m));
         });
     });
