@@ -5,7 +5,9 @@
 
 #include "poplar/base/errors.h"
 #include "poplar/io/pdfa_yaml.h"
+#include "poplar/model/mdp_rows.h"
 #include "poplar/product/product.h"
+#include "poplar/product/product_space.h"
 
 using namespace poplar;
 using namespace poplar::planner;
@@ -67,6 +69,11 @@ TEST_CASE("the product meets a label outside the PDFA's alphabet", "[product]") 
     CHECK_THROWS_WITH(buildProduct(mdpWithLabel(3), pdfa),
                       "ab.pdfa.yaml:4: alphabet: the product meets MDP state flowers with the label a,b, which is "
                       "not in the PDFA's alphabet");
+    // The implicit product checks the same, with the same message.
+    const LabeledMdp outside = mdpWithLabel(3);
+    CHECK_THROWS_WITH(ProductSpace(StoredMdpRows(outside), pdfa),
+                      "ab.pdfa.yaml:4: alphabet: the product meets MDP state flowers with the label a,b, which is "
+                      "not in the PDFA's alphabet");
 }
 
 TEST_CASE("a PDFA proposition the model lacks is an error naming it and the model's propositions", "[product]") {
@@ -74,6 +81,10 @@ TEST_CASE("a PDFA proposition the model lacks is an error naming it and the mode
                       "seen.pdfa.yaml:3: propositions: proposition 'tulp' does not occur in the model, whose "
                       "propositions are tulip, daisy; it would never be true");
     CHECK_THROWS_AS(buildProduct(mdpWithLabel(1, {"daisy"}), seenPdfa("tulip")), base::InputError);
+    const LabeledMdp lacking = mdpWithLabel(1, {"tulip", "daisy"});
+    CHECK_THROWS_WITH(ProductSpace(StoredMdpRows(lacking), seenPdfa("tulp")),
+                      "seen.pdfa.yaml:3: propositions: proposition 'tulp' does not occur in the model, whose "
+                      "propositions are tulip, daisy; it would never be true");
 }
 
 TEST_CASE("model propositions the PDFA does not mention leave the product unchanged", "[product]") {

@@ -1,5 +1,6 @@
 #include "poplar/model/structure.h"
 
+#include <algorithm>
 #include <deque>
 
 namespace poplar::planner {
@@ -60,6 +61,30 @@ std::vector<StateId> improperStates(const SparseModel& m) {
     std::vector<StateId> out;
     for (StateId s = 0; s < n; ++s)
         if (in[s]) out.push_back(s);
+    return out;
+}
+
+std::optional<Levels> levelsOf(const SparseModel& m) {
+    const auto order = topologicalOrder(m);
+    if (!order) return std::nullopt;
+    std::vector<std::uint32_t> level(m.numStates(), 0);
+    std::uint32_t top = 0;
+    for (auto it = order->rbegin(); it != order->rend(); ++it) {
+        const StateId s = *it;
+        if (m.numChoices(s) == 0) continue;
+        std::uint32_t l = 0;
+        for (RowId r = m.rowBegin(s); r < m.rowEnd(s); ++r)
+            for (StateId t : m.successors(r)) l = std::max(l, level[t]);
+        level[s] = l + 1;
+        top = std::max(top, l + 1);
+    }
+    Levels out;  // counting sort by level, states in increasing order within one
+    out.start.assign(top + 2, 0);
+    for (StateId s = 0; s < m.numStates(); ++s) ++out.start[level[s] + 1];
+    for (std::size_t l = 1; l < out.start.size(); ++l) out.start[l] += out.start[l - 1];
+    out.order.resize(m.numStates());
+    std::vector<std::size_t> next(out.start.begin(), out.start.end() - 1);
+    for (StateId s = 0; s < m.numStates(); ++s) out.order[next[level[s]]++] = s;
     return out;
 }
 

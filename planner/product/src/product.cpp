@@ -6,44 +6,11 @@
 
 #include "poplar/base/errors.h"
 #include "poplar/base/memory_budget.h"
+#include "symbol_map.h"
 
 namespace poplar::planner {
 
 namespace {
-
-/// A PDFA proposition the model lacks would never be true, silently changing the answer: an InputError naming
-/// it, its line and the model's propositions.
-void checkPropositionsInModel(const LabeledMdp& mdp, const Pdfa& pdfa) {
-    const std::vector<std::string>& ours = mdp.propositions();
-    for (std::size_t j = 0; j < pdfa.propositions().size(); ++j) {
-        const std::string& name = pdfa.propositions()[j];
-        if (std::find(ours.begin(), ours.end(), name) != ours.end()) continue;
-        const std::vector<int>& lines = pdfa.spec().propositionLines;
-        std::string known;
-        for (const std::string& p : ours) known += (known.empty() ? "" : ", ") + p;
-        throw base::InputError(
-            base::SourceLocation{pdfa.spec().source, j < lines.size() ? lines[j] : 0, "propositions"},
-            "proposition '" + name + "' does not occur in the model, whose propositions are " +
-                (known.empty() ? "none" : known) + "; it would never be true");
-    }
-}
-
-/// Maps each MDP label onto the PDFA's propositions (by name); MDP propositions unknown to the PDFA vanish (the
-/// PDFA's transitions do not read them, so they cannot change the product).
-std::vector<std::uint32_t> pdfaSymbols(const LabeledMdp& mdp, const Pdfa& pdfa) {
-    checkPropositionsInModel(mdp, pdfa);
-    std::vector<int> bitOf(mdp.propositions().size(), -1);
-    for (std::size_t i = 0; i < mdp.propositions().size(); ++i)
-        for (std::size_t j = 0; j < pdfa.propositions().size(); ++j)
-            if (mdp.propositions()[i] == pdfa.propositions()[j]) bitOf[i] = static_cast<int>(j);
-    std::vector<std::uint32_t> symbol(mdp.numStates(), 0);
-    for (StateId s = 0; s < mdp.numStates(); ++s) {
-        const Label l = mdp.label(s);
-        for (std::size_t i = 0; i < bitOf.size(); ++i)
-            if (bitOf[i] >= 0 && ((l >> i) & 1u)) symbol[s] |= 1u << bitOf[i];
-    }
-    return symbol;
-}
 
 /// The LimitError of a build that outgrew its memory: after `states` product states, `bytes` held (0: an allocation
 /// failed).
@@ -78,7 +45,9 @@ Product buildReachable(const LabeledMdp& mdp, const Pdfa& pdfa, const ProductOpt
     if (pairs > (std::size_t{1} << 32) - 2)
         throw base::LimitError(options.source, "product of " + std::to_string(m.numStates()) + " MDP states and " +
                                                    std::to_string(nq) + " PDFA states is too large to index");
-    const std::vector<std::uint32_t> symbol = pdfaSymbols(mdp, pdfa);
+    const detail::SymbolMap toSymbol(mdp.propositions(), pdfa);
+    std::vector<std::uint32_t> symbol(m.numStates());
+    for (StateId s = 0; s < m.numStates(); ++s) symbol[s] = toSymbol(mdp.label(s));
     const StateId bot = mdp.terminal();
 
     // next PDFA state after entering s from q; L(s_bot) = epsilon leaves q unchanged. A label outside the PDFA's
@@ -86,10 +55,7 @@ Product buildReachable(const LabeledMdp& mdp, const Pdfa& pdfa, const ProductOpt
     auto step = [&](std::uint32_t q, StateId s) {
         if (s == bot) return q;
         if (!pdfa.inAlphabet(symbol[s]))
-            throw base::InputError(base::SourceLocation{pdfa.spec().source, pdfa.spec().alphabetLine, "alphabet"},
-                                   "the product meets MDP state " + mdp.stateName(s) + " with the label " +
-                                       labelToString(mdp.label(s), mdp.propositions()) +
-                                       ", which is not in the PDFA's alphabet");
+            throw detail::labelOutsideAlphabet(pdfa, mdp.stateName(s), mdp.label(s), mdp.propositions());
         return pdfa.next(q, symbol[s]);
     };
 

@@ -21,11 +21,16 @@ Policy Policy::deterministic(const SparseModel& model, std::vector<RowId> choice
 
 Policy Policy::deterministic(const SparseModel& model, std::shared_ptr<const SharedChoices> shared,
                              std::vector<RowId> own) {
-    POPLAR_ASSERT(shared && shared->base.size() == model.numStates() && own.size() == shared->states.size(),
+    return deterministic(model.groupStart(), std::move(shared), std::move(own));
+}
+
+Policy Policy::deterministic(std::span<const RowId> groupStart, std::shared_ptr<const SharedChoices> shared,
+                             std::vector<RowId> own) {
+    POPLAR_ASSERT(shared && shared->base.size() + 1 == groupStart.size() && own.size() == shared->states.size(),
                   "shared choices of this model, one own choice per slot");
     for (std::size_t k = 0; k < own.size(); ++k) {
         const StateId s = shared->states[k];
-        POPLAR_ASSERT(own[k] >= model.rowBegin(s) && own[k] < model.rowEnd(s), "choice outside its group");
+        POPLAR_ASSERT(own[k] >= groupStart[s] && own[k] < groupStart[s + 1], "choice outside its group");
     }
     Policy p;
     p.choice_ = std::move(own);

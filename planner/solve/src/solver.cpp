@@ -15,6 +15,9 @@ namespace poplar::planner {
 
 namespace {
 
+/// Ranges of one level of an implicit product handed to the threads.
+constexpr std::size_t kChunks = 64;
+
 /// Reward of ending in each class: sum of the weights of the objectives whose Z contains the class.
 std::vector<double> classRewards(const Objectives& objectives, std::size_t numClasses, const std::vector<double>& w) {
     std::vector<double> r(numClasses, 0.0);
@@ -114,7 +117,7 @@ std::string describeStates(const std::vector<StateId>& states) {
 }  // namespace
 
 WeightedSolver::WeightedSolver(const Product& product, const Objectives& objectives, SolverOptions options)
-    : product_(product), objectives_(objectives), options_(options), order_(topologicalOrder(product.model)) {
+    : product_(&product), objectives_(objectives), options_(options), order_(topologicalOrder(product.model)) {
     if (!order_) {
         const auto bad = improperStates(product.model);
         if (!bad.empty())
@@ -126,11 +129,28 @@ WeightedSolver::WeightedSolver(const Product& product, const Objectives& objecti
     ClassMask present = 0;
     for (StateId x = 0; x < product.model.numStates(); ++x)
         if (product.isGoal(x)) present |= ClassMask{1} << product.goalClass[x];
-    for (ClassMask z : objectives.classes)
+    setStructurallyConstant(present);
+    if (order_) core_ = std::make_unique<const detail::SweepCore>(buildCore(options_.dominanceReduction));
+}
+
+WeightedSolver::WeightedSolver(const ProductSpace& space, const Objectives& objectives, SolverOptions options)
+    : space_(&space), objectives_(objectives), options_(options) {
+    ClassMask present = 0;
+    const StateRange goals = space.levelRange(0);  // level 0: the termination state
+    for (StateId x = goals.begin; x < goals.end; ++x)
+        if (space.isGoal(x)) present |= ClassMask{1} << space.goalClass(x);
+    setStructurallyConstant(present);
+    core_ = std::make_unique<const detail::SweepCore>(buildCore(options_.dominanceReduction));
+}
+
+void WeightedSolver::setStructurallyConstant(ClassMask present) {
+    for (ClassMask z : objectives_.classes)
         structurallyConstant_.push_back((z & present) == present || (z & present) == 0);
-    if (order_)
-        core_ = std::make_unique<const detail::SweepCore>(
-            detail::buildSweepCore(product, objectives, *order_, options_.dominanceReduction, options_.tieTolerance));
+}
+
+detail::SweepCore WeightedSolver::buildCore(bool reduce) const {
+    if (space_) return detail::buildSweepCore(*space_, objectives_, reduce, options_.tieTolerance, options_.threads);
+    return detail::buildSweepCore(*product_, objectives_, *order_, reduce, options_.tieTolerance);
 }
 
 WeightedSolver::~WeightedSolver() = default;
@@ -146,10 +166,7 @@ const detail::SweepCore& WeightedSolver::coreFor(const std::vector<std::vector<d
     for (std::size_t k = begin; k < end; ++k)
         for (double w : weights[k]) nonnegative &= w >= 0.0;
     if (nonnegative || !options_.dominanceReduction) return *core_;
-    std::call_once(fullCoreOnce_, [&] {
-        fullCore_ = std::make_unique<const detail::SweepCore>(
-            detail::buildSweepCore(product_, objectives_, *order_, false, options_.tieTolerance));
-    });
+    std::call_once(fullCoreOnce_, [&] { fullCore_ = std::make_unique<const detail::SweepCore>(buildCore(false)); });
     return *fullCore_;
 }
 
@@ -162,52 +179,86 @@ bool WeightedSolver::needsTiePass(const std::vector<double>& weights) const {
 void WeightedSolver::finish(WeightedResult& res) const {
     res.scalarValue = 0.0;
     for (std::size_t i = 0; i < res.weights.size(); ++i) res.scalarValue += res.weights[i] * res.value[i];
-    if (order_) res.lower = res.upper = res.scalarValue;
+    if (acyclic()) res.lower = res.upper = res.scalarValue;
 }
 
 std::vector<ObjectiveRange> WeightedSolver::objectiveRanges() const {
+    if (acyclic()) return acyclicRanges();
     const std::size_t d = objectives_.size();
-    std::vector<ObjectiveRange> out(d);
-    if (!order_) {
-        std::vector<std::vector<double>> extremes;
-        for (std::size_t i = 0; i < d; ++i)
-            for (double sign : {1.0, -1.0}) {
-                extremes.emplace_back(d, 0.0);
-                extremes.back()[i] = sign;
-            }
-        const std::vector<WeightedResult> ext = solveMany(extremes);
-        for (std::size_t i = 0; i < d; ++i) out[i] = {ext[2 * i + 1].value[i], ext[2 * i].value[i]};
-        return out;
-    }
-    // lo[s * d + i], hi[s * d + i]: the least and greatest P(reach Z_i) from s.
-    const SparseModel& m = product_.model;
-    std::vector<double> lo(std::size_t(m.numStates()) * d), hi(lo.size()), ql(d), qh(d);
-    for (auto it = order_->rbegin(); it != order_->rend(); ++it) {
-        const StateId s = *it;
-        double* ls = &lo[std::size_t(s) * d];
-        double* hs = &hi[std::size_t(s) * d];
-        if (product_.isGoal(s)) {
-            for (std::size_t i = 0; i < d; ++i)
-                ls[i] = hs[i] = double((objectives_.classes[i] >> product_.goalClass[s]) & 1u);
-            continue;
+    std::vector<std::vector<double>> extremes;
+    for (std::size_t i = 0; i < d; ++i)
+        for (double sign : {1.0, -1.0}) {
+            extremes.emplace_back(d, 0.0);
+            extremes.back()[i] = sign;
         }
+    const std::vector<WeightedResult> ext = solveMany(extremes);
+    std::vector<ObjectiveRange> out(d);
+    for (std::size_t i = 0; i < d; ++i) out[i] = {ext[2 * i + 1].value[i], ext[2 * i].value[i]};
+    return out;
+}
+
+std::vector<ObjectiveRange> WeightedSolver::acyclicRanges() const {
+    // lo[x * d + i], hi[x * d + i]: the least and greatest P(reach Z_i) from x, successors first.
+    const std::size_t d = objectives_.size();
+    const StateId n = product_ ? product_->model.numStates() : space_->numStates();
+    std::vector<double> lo(std::size_t(n) * d), hi(lo.size());
+    auto settle = [&](StateId x, std::uint32_t c) {  // all of x's mass ends in class c
+        for (std::size_t i = 0; i < d; ++i) lo[x * d + i] = hi[x * d + i] = double((objectives_.classes[i] >> c) & 1u);
+    };
+    auto visit = [&](StateId x, const detail::StateView& v, std::vector<double>& ql, std::vector<double>& qh) {
+        double* ls = &lo[std::size_t(x) * d];
+        double* hs = &hi[std::size_t(x) * d];
         std::fill(ls, ls + d, std::numeric_limits<double>::infinity());
         std::fill(hs, hs + d, -std::numeric_limits<double>::infinity());
-        for (RowId r = m.rowBegin(s); r < m.rowEnd(s); ++r) {
-            std::fill(ql.begin(), ql.end(), 0.0);
-            std::fill(qh.begin(), qh.end(), 0.0);
-            const auto succ = m.successors(r);
-            const auto pr = m.probabilities(r);
-            for (std::size_t e = 0; e < succ.size(); ++e)
+        for (std::size_t k = 0; k < v.numRows(); ++k) {
+            ql.assign(d, 0.0);
+            qh.assign(d, 0.0);
+            for (auto e = v.begin(k); e < v.end(k); ++e)
                 for (std::size_t i = 0; i < d; ++i) {
-                    ql[i] += pr[e] * lo[std::size_t(succ[e]) * d + i];
-                    qh[i] += pr[e] * hi[std::size_t(succ[e]) * d + i];
+                    ql[i] += v.prob[e] * lo[std::size_t(v.succ[e]) * d + i];
+                    qh[i] += v.prob[e] * hi[std::size_t(v.succ[e]) * d + i];
                 }
             for (std::size_t i = 0; i < d; ++i) ls[i] = std::min(ls[i], ql[i]), hs[i] = std::max(hs[i], qh[i]);
         }
+    };
+    StateId x0 = 0;
+    if (product_) {
+        std::vector<double> ql, qh;
+        for (auto it = order_->rbegin(); it != order_->rend(); ++it) {
+            if (product_->isGoal(*it))
+                settle(*it, product_->goalClass[*it]);
+            else
+                visit(*it, detail::viewOf(product_->model, *it), ql, qh);
+        }
+        x0 = product_->model.initial();
+    } else {
+        // States whose PDFA state reaches one class only end in it under every policy.
+        const std::vector<ClassMask> reachable = reachableClasses(space_->pdfa());
+        struct Scratch {
+            std::vector<double> ql, qh;
+            std::vector<StateId> successors;
+        };
+        std::vector<Scratch> scratch(kChunks);
+        space_->forEachLevelUp(
+            options_.threads, kChunks,
+            [&](std::size_t chunk, StateId s, const StateRows& rows) {
+                Scratch& sc = scratch[chunk];
+                for (std::uint64_t m = space_->pdfaMask(s); m != 0; m &= m - 1) {
+                    const auto q = static_cast<std::uint32_t>(__builtin_ctzll(m));
+                    const StateId x = space_->index(s, q);
+                    if (space_->isGoal(x))
+                        settle(x, space_->goalClass(x));
+                    else if (__builtin_popcountll(reachable[q]) == 1)
+                        settle(x, static_cast<std::uint32_t>(__builtin_ctzll(reachable[q])));
+                    else
+                        visit(x, detail::viewOf(*space_, x, rows, sc.successors), sc.ql, sc.qh);
+                }
+            },
+            [](std::size_t) {});
+        x0 = space_->initial();
     }
-    for (std::size_t i = 0; i < d; ++i)
-        out[i] = {lo[std::size_t(m.initial()) * d + i], hi[std::size_t(m.initial()) * d + i]};
+    std::vector<ObjectiveRange> out(d);
+    for (std::size_t i = 0; i < d; ++i) out[i] = {lo[std::size_t(x0) * d + i], hi[std::size_t(x0) * d + i]};
     return out;
 }
 
@@ -247,7 +298,7 @@ std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vec
     for (const auto& w : weights) POPLAR_ASSERT(w.size() == objectives_.size(), "one weight per objective");
     std::vector<WeightedResult> out(weights.size());
     forEachChunk(weights.size(), [&](std::size_t, std::size_t begin, std::size_t end) {
-        if (!order_) {
+        if (!acyclic()) {
             for (std::size_t k = begin; k < end; ++k) out[k] = solveCyclic(weights[k]);
             return;
         }
@@ -260,7 +311,7 @@ std::vector<WeightedResult> WeightedSolver::solveMany(const std::vector<std::vec
 
 void WeightedSolver::solveEach(const std::vector<std::vector<double>>& weights, const DecideFn& decide,
                                const TakeFn& take) const {
-    if (!order_) {
+    if (!acyclic()) {
         std::vector<WeightedResult> all = solveMany(weights);
         for (std::size_t k = 0; k < all.size(); ++k) {
             decide(k, all[k].scalarValue);
@@ -290,7 +341,7 @@ void WeightedSolver::solveEach(const std::vector<std::vector<double>>& weights, 
 
 WeightedSolver::Swept WeightedSolver::sweep(const std::vector<std::vector<double>>& weights, std::size_t begin,
                                             std::size_t end) const {
-    const std::size_t nc = product_.numClasses;
+    const std::size_t nc = numClasses();
     Swept out;
     out.core = &coreFor(weights, begin, end);
     std::vector<std::vector<double>> rewards;
@@ -314,7 +365,7 @@ void WeightedSolver::resolveTies(Swept& swept) const {
     if (lanes.empty()) return;
     // Among the optimal rows of each tie lane, maximise the sum of all objectives (every weight 1).
     const std::vector<double> secondary =
-        classRewards(objectives_, product_.numClasses, std::vector<double>(objectives_.size(), 1.0));
+        classRewards(objectives_, numClasses(), std::vector<double>(objectives_.size(), 1.0));
     std::vector<detail::LaneMask> allowed(swept.optimal.size(), 0);
     for (std::size_t r = 0; r < allowed.size(); ++r)
         for (std::size_t j = 0; j < lanes.size(); ++j)
@@ -332,19 +383,21 @@ WeightedResult WeightedSolver::complete(const Swept& swept, std::size_t lane, co
     WeightedResult res;
     res.weights = w;
     res.outcomes = detail::forwardOutcomes(*swept.core, swept.choice[lane]);
-    res.policy = detail::productPolicy(product_, *swept.core, swept.choice[lane]);
+    res.policy = detail::productPolicy(
+        product_ ? std::span<const RowId>(product_->model.groupStart()) : std::span<const RowId>(space_->groupStart()),
+        *swept.core, swept.choice[lane]);
     res.value = objectives_.valueOf(res.outcomes);
     finish(res);
     return res;
 }
 
 WeightedResult WeightedSolver::solveCyclic(const std::vector<double>& weights) const {
-    const std::vector<double> reward = classRewards(objectives_, product_.numClasses, weights);
+    const std::vector<double> reward = classRewards(objectives_, product_->numClasses, weights);
     WeightedResult res;
     res.weights = weights;
     std::vector<double> value;
     std::vector<RowId> choice;
-    const IntervalResult ii = intervalIteration(product_, reward, nullptr, options_, value);
+    const IntervalResult ii = intervalIteration(*product_, reward, nullptr, options_, value);
     const double tol = std::max(options_.tieTolerance, 2 * ii.gap);
     res.gap = ii.gap;
     res.iterations = ii.iterations;
@@ -352,16 +405,16 @@ WeightedResult WeightedSolver::solveCyclic(const std::vector<double>& weights) c
     res.upper = ii.upper;
     if (needsTiePass(weights)) {
         const std::vector<double> secondary =
-            classRewards(objectives_, product_.numClasses, std::vector<double>(weights.size(), 1.0));
-        const std::vector<char> optimal = optimalRows(product_, value, tol);
-        const IntervalResult ii2 = intervalIteration(product_, secondary, &optimal, options_, value);
+            classRewards(objectives_, product_->numClasses, std::vector<double>(weights.size(), 1.0));
+        const std::vector<char> optimal = optimalRows(*product_, value, tol);
+        const IntervalResult ii2 = intervalIteration(*product_, secondary, &optimal, options_, value);
         res.iterations += ii2.iterations;
-        choice = greedy(product_, value, &optimal, std::max(tol, 2 * ii2.gap));
+        choice = greedy(*product_, value, &optimal, std::max(tol, 2 * ii2.gap));
     } else {
-        choice = greedy(product_, value, nullptr, tol);
+        choice = greedy(*product_, value, nullptr, tol);
     }
-    res.policy = Policy::deterministic(product_.model, std::move(choice));
-    const Evaluation e = evaluatePolicy(product_, objectives_, res.policy);
+    res.policy = Policy::deterministic(product_->model, std::move(choice));
+    const Evaluation e = evaluatePolicy(*product_, objectives_, res.policy);
     res.outcomes = e.outcomes;
     res.value = e.value;
     res.exact = false;

@@ -8,160 +8,260 @@ namespace poplar::planner::detail {
 
 namespace {
 
-/// Builds the core in one pass over the states in reverse topological order: every successor of a state is
-/// settled (fixed, with its class distribution, or a core state with its slot) before the state itself.
-class CoreBuilder {
+/// Ranges of one level of the implicit product handed to the threads (fixed, so the core does not depend on
+/// the number of threads).
+constexpr std::size_t kChunksPerLevel = 64;
+
+/// Core states with their rows, built by one visitor and appended to the core in order. A core state's slot is
+/// its index in the chunk until the chunk is appended; entries name their successors' final slots (successors
+/// are settled before the states that lead to them).
+struct CoreChunk {
+    std::vector<StateId> states;
+    std::vector<std::uint32_t> groupStart{0};
+    std::vector<RowId> productRow;
+    std::vector<std::uint32_t> entryStart{0};
+    std::vector<std::uint32_t> column;
+    std::vector<double> prob;
+    std::vector<std::uint32_t> massStart{0};
+    std::vector<std::uint32_t> massClass;
+    std::vector<double> mass;
+};
+
+/// What the visitors share, per product state: fixed or not, a fixed state's class distribution, the choices.
+struct CoreState {
+    CoreState(std::size_t numStates, std::size_t numClasses, const Objectives& objectives, bool reduce, double tol)
+        : objectives(objectives), reduce(reduce), tol(tol), nc(numClasses) {
+        choices.base.assign(numStates, 0);
+        choices.slot.assign(numStates, SharedChoices::kNoSlot);
+        fixed.assign(numStates, 0);
+        dist.assign(numStates * nc, 0.0);
+    }
+
+    /// Fixes x with all its mass in class c, taking `row` (goal states: none).
+    void fixInClass(StateId x, std::uint32_t c, RowId row = 0) {
+        fixed[x] = 1;
+        dist[std::size_t(x) * nc + c] = 1.0;
+        choices.base[x] = row;
+    }
+
+    /// Adds probability `pe` of fixed state t's class distribution to `classes`.
+    void addFixed(StateId t, double pe, double* classes) const {
+        const double* d = &dist[std::size_t(t) * nc];
+        for (std::size_t c = 0; c < nc; ++c) classes[c] += pe * d[c];
+    }
+
+    const Objectives& objectives;
+    const bool reduce;
+    const double tol;
+    const std::size_t nc;
+    SharedChoices choices;     // slot = core index
+    std::vector<char> fixed;   // per product state
+    std::vector<double> dist;  // nc per product state: a fixed state's class distribution
+};
+
+/// Settles product states one at a time (fixed, or a core state of its chunk); one per thread.
+class StateVisitor {
   public:
-    CoreBuilder(const Product& p, const Objectives& objectives, bool reduce, double tol)
-        : p_(p), m_(p.model), objectives_(objectives), reduce_(reduce), tol_(tol), nc_(p.numClasses) {
-        const std::size_t n = m_.numStates();
-        core_.numClasses = nc_;
-        choices_.base.assign(n, 0);
-        choices_.slot.assign(n, SharedChoices::kNoSlot);
-        fixed_.assign(n, 0);
-        if (reduce_) dist_.assign(n * nc_, 0.0);  // without the reduction only goal states are fixed
-        classes_.resize(nc_);
-        // Upper bounds: untouched reserved pages cost nothing, and finish() trims the arrays.
-        core_.groupStart.reserve(n + 1);
-        core_.productRow.reserve(m_.numRows());
-        core_.entryStart.reserve(std::size_t(m_.numRows()) + 1);
-        core_.massStart.reserve(std::size_t(m_.numRows()) + 1);
-        core_.column.reserve(m_.numTransitions());
-        core_.prob.reserve(m_.numTransitions());
-        core_.groupStart.push_back(0);
-        core_.entryStart.push_back(0);
-        core_.massStart.push_back(0);
-    }
+    explicit StateVisitor(CoreState& shared) : s_(shared) { classes_.resize(s_.nc); }
 
-    void visit(StateId s) {
-        if (p_.isGoal(s)) {
-            fixed_[s] = 1;
-            if (reduce_) dist_[std::size_t(s) * nc_ + p_.goalClass[s]] = 1.0;
-        } else if (!reduce_ || !tryFix(s)) {
-            addCoreState(s);
-        }
-    }
-
-    SweepCore finish() && {
-        const StateId x0 = m_.initial();
-        if (fixed_[x0]) {
-            core_.rootOutcomes.assign(nc_, 0.0);
-            addFixed(x0, 1.0, core_.rootOutcomes.data());
-        } else {
-            core_.root = choices_.slot[x0];
-        }
-        core_.choices = std::make_shared<const SharedChoices>(std::move(choices_));
-        for (auto* v : {&core_.groupStart, &core_.entryStart, &core_.massStart, &core_.column, &core_.massClass})
-            v->shrink_to_fit();
-        core_.productRow.shrink_to_fit();
-        core_.prob.shrink_to_fit();
-        core_.mass.shrink_to_fit();
-        return std::move(core_);
+    /// A non-goal state whose successors are settled: fixed when the reduction runs and one row dominates,
+    /// otherwise a core state of `out`.
+    void visit(StateId x, const StateView& rows, CoreChunk& out) {
+        if (!s_.reduce || !tryFix(x, rows)) addCoreState(x, rows, out);
     }
 
   private:
-    /// Adds probability `pe` of fixed state t's class distribution to `classes`.
-    void addFixed(StateId t, double pe, double* classes) const {
-        if (!reduce_) {
-            classes[p_.goalClass[t]] += pe;
-            return;
-        }
-        const double* d = &dist_[std::size_t(t) * nc_];
-        for (std::size_t c = 0; c < nc_; ++c) classes[c] += pe * d[c];
-    }
-
-    /// Fixes s when all its successors are fixed and one row's objective vector dominates the others' within
-    /// tol (the lowest such row); returns whether it did.
-    bool tryFix(StateId s) {
-        const RowId begin = m_.rowBegin(s), end = m_.rowEnd(s);
-        const std::size_t rows = end - begin, d = objectives_.size();
-        rowClasses_.assign(rows * nc_, 0.0);
+    /// Fixes x when all its successors are fixed and one row's objective vector dominates the others' within tol
+    /// (the lowest such row); returns whether it did.
+    bool tryFix(StateId x, const StateView& v) {
+        const std::size_t rows = v.numRows(), d = s_.objectives.size(), nc = s_.nc;
+        rowClasses_.assign(rows * nc, 0.0);
         rowObjectives_.assign(rows * d, 0.0);
-        const auto* col = m_.column().data();
-        const auto* prob = m_.prob().data();
-        for (RowId r = begin; r < end; ++r) {
-            const std::size_t k = r - begin;
-            double* classes = &rowClasses_[k * nc_];
-            for (auto e = m_.rowStart()[r]; e < m_.rowStart()[r + 1]; ++e) {
-                if (!fixed_[col[e]]) return false;
-                addFixed(col[e], prob[e], classes);
+        for (std::size_t k = 0; k < rows; ++k) {
+            double* classes = &rowClasses_[k * nc];
+            for (auto e = v.begin(k); e < v.end(k); ++e) {
+                if (!s_.fixed[v.succ[e]]) return false;
+                s_.addFixed(v.succ[e], v.prob[e], classes);
             }
             for (std::size_t i = 0; i < d; ++i)
-                for (std::size_t c = 0; c < nc_; ++c)
-                    if ((objectives_.classes[i] >> c) & 1u) rowObjectives_[k * d + i] += classes[c];
+                for (std::size_t c = 0; c < nc; ++c)
+                    if ((s_.objectives.classes[i] >> c) & 1u) rowObjectives_[k * d + i] += classes[c];
         }
         for (std::size_t k = 0; k < rows; ++k) {
             bool dominatesAll = true;
             for (std::size_t other = 0; other < rows && dominatesAll; ++other)
                 for (std::size_t i = 0; i < d && dominatesAll; ++i)
-                    dominatesAll = rowObjectives_[other * d + i] <= rowObjectives_[k * d + i] + tol_;
+                    dominatesAll = rowObjectives_[other * d + i] <= rowObjectives_[k * d + i] + s_.tol;
             if (!dominatesAll) continue;
-            fixed_[s] = 1;
-            choices_.base[s] = begin + RowId(k);
-            std::copy_n(&rowClasses_[k * nc_], nc_, &dist_[std::size_t(s) * nc_]);
+            s_.fixed[x] = 1;
+            s_.choices.base[x] = v.firstRow + RowId(k);
+            std::copy_n(&rowClasses_[k * nc], nc, &s_.dist[std::size_t(x) * nc]);
             return true;
         }
         return false;
     }
 
-    void addCoreState(StateId s) {
-        choices_.slot[s] = static_cast<std::uint32_t>(choices_.states.size());
-        choices_.states.push_back(s);
-        const auto* col = m_.column().data();
-        const auto* prob = m_.prob().data();
-        for (RowId r = m_.rowBegin(s); r < m_.rowEnd(s); ++r) {
+    void addCoreState(StateId x, const StateView& v, CoreChunk& out) {
+        s_.choices.slot[x] = static_cast<std::uint32_t>(out.states.size());
+        out.states.push_back(x);
+        for (std::size_t k = 0; k < v.numRows(); ++k) {
             std::fill(classes_.begin(), classes_.end(), 0.0);
-            for (auto e = m_.rowStart()[r]; e < m_.rowStart()[r + 1]; ++e) {
-                const StateId t = col[e];
-                if (fixed_[t]) {
-                    addFixed(t, prob[e], classes_.data());
+            for (auto e = v.begin(k); e < v.end(k); ++e) {
+                const StateId t = v.succ[e];
+                if (s_.fixed[t]) {
+                    s_.addFixed(t, v.prob[e], classes_.data());
                 } else {
-                    POPLAR_ASSERT(choices_.slot[t] != SharedChoices::kNoSlot, "successor visited first");
-                    core_.column.push_back(choices_.slot[t]);
-                    core_.prob.push_back(prob[e]);
+                    POPLAR_ASSERT(s_.choices.slot[t] != SharedChoices::kNoSlot, "successor visited first");
+                    out.column.push_back(s_.choices.slot[t]);
+                    out.prob.push_back(v.prob[e]);
                 }
             }
-            for (std::size_t c = 0; c < nc_; ++c)
+            for (std::size_t c = 0; c < s_.nc; ++c)
                 if (classes_[c] != 0.0) {
-                    core_.massClass.push_back(std::uint32_t(c));
-                    core_.mass.push_back(classes_[c]);
+                    out.massClass.push_back(std::uint32_t(c));
+                    out.mass.push_back(classes_[c]);
                 }
-            core_.productRow.push_back(r);
-            core_.entryStart.push_back(static_cast<std::uint32_t>(core_.column.size()));
-            core_.massStart.push_back(static_cast<std::uint32_t>(core_.mass.size()));
+            out.productRow.push_back(v.firstRow + RowId(k));
+            out.entryStart.push_back(static_cast<std::uint32_t>(out.column.size()));
+            out.massStart.push_back(static_cast<std::uint32_t>(out.mass.size()));
         }
-        core_.groupStart.push_back(static_cast<std::uint32_t>(core_.productRow.size()));
+        out.groupStart.push_back(static_cast<std::uint32_t>(out.productRow.size()));
     }
 
-    const Product& p_;
-    const SparseModel& m_;
-    const Objectives& objectives_;
-    const bool reduce_;
-    const double tol_;
-    const std::size_t nc_;
-    SweepCore core_;
-    SharedChoices choices_;                           // slot = core index
-    std::vector<char> fixed_;                         // per product state
-    std::vector<double> dist_;                        // with reduce_: nc_ per state, the fixed states' classes
+    CoreState& s_;
     std::vector<double> classes_;                     // addCoreState's scratch
     std::vector<double> rowClasses_, rowObjectives_;  // tryFix's scratch
 };
+
+/// Appends `from` to `to` with every index shifted by the offsets of what `to` already has.
+template <class T>
+void appendShifted(std::vector<T>& to, const std::vector<T>& from, std::size_t skip, T shift) {
+    for (std::size_t i = skip; i < from.size(); ++i) to.push_back(from[i] + shift);
+}
+
+/// Moves the chunk's core states to the end of the core and gives them their final slots.
+void appendChunk(CoreChunk&& chunk, SweepCore& core, SharedChoices& choices) {
+    const auto states = static_cast<std::uint32_t>(choices.states.size());
+    if (states == 0 && core.productRow.empty()) {  // the first chunk: moved, not copied
+        choices.states = std::move(chunk.states);
+        core.groupStart = std::move(chunk.groupStart);
+        core.productRow = std::move(chunk.productRow);
+        core.entryStart = std::move(chunk.entryStart);
+        core.column = std::move(chunk.column);
+        core.prob = std::move(chunk.prob);
+        core.massStart = std::move(chunk.massStart);
+        core.massClass = std::move(chunk.massClass);
+        core.mass = std::move(chunk.mass);
+        return;
+    }
+    for (const StateId x : chunk.states) choices.slot[x] += states;
+    choices.states.insert(choices.states.end(), chunk.states.begin(), chunk.states.end());
+    appendShifted(core.groupStart, chunk.groupStart, 1, static_cast<std::uint32_t>(core.productRow.size()));
+    core.productRow.insert(core.productRow.end(), chunk.productRow.begin(), chunk.productRow.end());
+    appendShifted(core.entryStart, chunk.entryStart, 1, static_cast<std::uint32_t>(core.column.size()));
+    core.column.insert(core.column.end(), chunk.column.begin(), chunk.column.end());
+    core.prob.insert(core.prob.end(), chunk.prob.begin(), chunk.prob.end());
+    appendShifted(core.massStart, chunk.massStart, 1, static_cast<std::uint32_t>(core.mass.size()));
+    core.massClass.insert(core.massClass.end(), chunk.massClass.begin(), chunk.massClass.end());
+    core.mass.insert(core.mass.end(), chunk.mass.begin(), chunk.mass.end());
+}
+
+/// The core with its root: x0's slot, or x0's class distribution when x0 is fixed.
+SweepCore finish(CoreState&& state, SweepCore&& core, StateId x0) {
+    core.numClasses = state.nc;
+    if (state.fixed[x0]) {
+        core.rootOutcomes.assign(state.nc, 0.0);
+        state.addFixed(x0, 1.0, core.rootOutcomes.data());
+    } else {
+        core.root = state.choices.slot[x0];
+    }
+    core.choices = std::make_shared<const SharedChoices>(std::move(state.choices));
+    return std::move(core);
+}
 
 }  // namespace
 
 SweepCore buildSweepCore(const Product& product, const Objectives& objectives, const std::vector<StateId>& order,
                          bool reduce, double tol) {
-    POPLAR_ASSERT(order.size() == product.model.numStates(), "a topological order of every state");
-    POPLAR_ASSERT(product.model.numTransitions() < UINT32_MAX, "entry indices fit 32 bits");
-    CoreBuilder builder(product, objectives, reduce, tol);
-    for (auto it = order.rbegin(); it != order.rend(); ++it) builder.visit(*it);
-    return std::move(builder).finish();
+    const SparseModel& m = product.model;
+    POPLAR_ASSERT(order.size() == m.numStates(), "a topological order of every state");
+    POPLAR_ASSERT(m.numTransitions() < UINT32_MAX, "entry indices fit 32 bits");
+    CoreState state(m.numStates(), product.numClasses, objectives, reduce, tol);
+    CoreChunk chunk;
+    // Upper bounds: untouched reserved pages cost nothing.
+    chunk.groupStart.reserve(m.numStates() + 1);
+    chunk.productRow.reserve(m.numRows());
+    chunk.entryStart.reserve(std::size_t(m.numRows()) + 1);
+    chunk.massStart.reserve(std::size_t(m.numRows()) + 1);
+    chunk.column.reserve(m.numTransitions());
+    chunk.prob.reserve(m.numTransitions());
+    StateVisitor visitor(state);
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+        const StateId s = *it;
+        if (product.isGoal(s)) {
+            state.fixInClass(s, product.goalClass[s]);
+            continue;
+        }
+        visitor.visit(s, viewOf(m, s), chunk);
+    }
+    SweepCore core;
+    appendChunk(std::move(chunk), core, state.choices);
+    for (auto* v : {&core.groupStart, &core.entryStart, &core.massStart, &core.column, &core.massClass})
+        v->shrink_to_fit();
+    core.productRow.shrink_to_fit();
+    core.prob.shrink_to_fit();
+    core.mass.shrink_to_fit();
+    return finish(std::move(state), std::move(core), m.initial());
 }
 
-Policy productPolicy(const Product& product, const SweepCore& core, const std::vector<std::uint32_t>& coreChoice) {
+SweepCore buildSweepCore(const ProductSpace& space, const Objectives& objectives, bool reduce, double tol,
+                         std::size_t threads) {
+    CoreState state(space.numStates(), space.numClasses(), objectives, reduce, tol);
+    // With the reduction, a state whose PDFA state can reach one class only is fixed in it without reading its
+    // rows (its first row, as the reduction would pick when every row ends in that class).
+    std::vector<std::uint32_t> constantClass(space.pdfa().numStates(), UINT32_MAX);
+    if (reduce) {
+        const std::vector<ClassMask> reachable = reachableClasses(space.pdfa());
+        for (std::uint32_t q = 0; q < constantClass.size(); ++q)
+            if (__builtin_popcountll(reachable[q]) == 1) constantClass[q] = __builtin_ctzll(reachable[q]);
+    }
+    const StateId terminal = space.mdp().terminal();
+    const auto& groupStart = space.groupStart();
+    std::vector<CoreChunk> chunks(kChunksPerLevel);
+    std::vector<std::unique_ptr<StateVisitor>> visitors(kChunksPerLevel);
+    std::vector<std::vector<StateId>> successors(kChunksPerLevel);
+    SweepCore core;
+    space.forEachLevelUp(
+        threads, kChunksPerLevel,
+        [&](std::size_t chunk, StateId s, const StateRows& rows) {
+            if (!visitors[chunk]) visitors[chunk] = std::make_unique<StateVisitor>(state);
+            for (std::uint64_t m = space.pdfaMask(s); m != 0; m &= m - 1) {
+                const auto q = static_cast<std::uint32_t>(__builtin_ctzll(m));
+                const StateId x = space.index(s, q);
+                if (s == terminal) {
+                    state.fixInClass(x, space.pdfa().classOf(q));
+                } else if (constantClass[q] != UINT32_MAX) {
+                    state.fixInClass(x, constantClass[q], groupStart[x]);
+                } else {
+                    visitors[chunk]->visit(x, viewOf(space, x, rows, successors[chunk]), chunks[chunk]);
+                }
+            }
+        },
+        [&](std::size_t) {
+            for (CoreChunk& chunk : chunks) {
+                appendChunk(std::move(chunk), core, state.choices);
+                chunk = CoreChunk{};
+            }
+        });
+    POPLAR_ASSERT(core.column.size() < UINT32_MAX, "entry indices fit 32 bits");
+    return finish(std::move(state), std::move(core), space.initial());
+}
+
+Policy productPolicy(std::span<const RowId> groupStart, const SweepCore& core,
+                     const std::vector<std::uint32_t>& coreChoice) {
     std::vector<RowId> own(core.size());
     for (std::size_t i = 0; i < own.size(); ++i) own[i] = core.productRow[coreChoice[i]];
-    return Policy::deterministic(product.model, core.choices, std::move(own));
+    return Policy::deterministic(groupStart, core.choices, std::move(own));
 }
 
 std::vector<double> forwardOutcomes(const SweepCore& core, const std::vector<std::uint32_t>& coreChoice) {

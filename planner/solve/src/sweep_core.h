@@ -7,12 +7,41 @@
 // core states and a constant class mass reached through fixed successors.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "poplar/product/product.h"
+#include "poplar/product/product_space.h"
 #include "poplar/solve/policy.h"
 
 namespace poplar::planner::detail {
+
+/// The rows of one product state: row k is product row firstRow + k, with the entries [rowStart[k] - rowStart[0],
+/// rowStart[k + 1] - rowStart[0]) of succ and prob.
+struct StateView {
+    RowId firstRow = 0;
+    std::span<const std::uint32_t> rowStart;
+    const StateId* succ = nullptr;
+    const double* prob = nullptr;
+
+    std::size_t numRows() const { return rowStart.size() - 1; }
+    std::uint32_t begin(std::size_t k) const { return rowStart[k] - rowStart[0]; }
+    std::uint32_t end(std::size_t k) const { return rowStart[k + 1] - rowStart[0]; }
+};
+
+/// The rows of state s of a stored model.
+inline StateView viewOf(const SparseModel& m, StateId s) {
+    const RowId begin = m.rowBegin(s), end = m.rowEnd(s);
+    const std::uint32_t first = m.rowStart()[begin];
+    return {begin, {m.rowStart().data() + begin, end - begin + 1u}, m.column().data() + first, m.prob().data() + first};
+}
+
+/// The rows of product state x = (s, q) of an implicit product: the MDP rows of s with the successors
+/// remapped into `successors` (see ProductSpace::successors).
+inline StateView viewOf(const ProductSpace& space, StateId x, const StateRows& rows, std::vector<StateId>& successors) {
+    space.successors(rows, space.pdfaState(x), successors);
+    return {space.groupStart()[x], rows.rowStart, successors.data(), rows.probabilities + rows.rowStart.front()};
+}
 
 struct SweepCore {
     std::size_t numClasses = 0;
@@ -40,8 +69,16 @@ struct SweepCore {
 SweepCore buildSweepCore(const Product& product, const Objectives& objectives, const std::vector<StateId>& order,
                          bool reduce, double tol);
 
-/// The product policy of a core choice (a core row per core state): fixed states take their dominating row.
-Policy productPolicy(const Product& product, const SweepCore& core, const std::vector<std::uint32_t>& coreChoice);
+/// The same for an implicit product, level by level from the goal states up on up to `threads` threads (the core
+/// does not depend on them). With the reduction, states whose PDFA state reaches a single class are fixed in it
+/// without reading their rows.
+SweepCore buildSweepCore(const ProductSpace& space, const Objectives& objectives, bool reduce, double tol,
+                         std::size_t threads);
+
+/// The product policy of a core choice (a core row per core state) on a product with the row groups
+/// `groupStart`: fixed states take their dominating row.
+Policy productPolicy(std::span<const RowId> groupStart, const SweepCore& core,
+                     const std::vector<std::uint32_t>& coreChoice);
 
 /// The class distribution at x0 under the core choice: x0's probability mass pushed forward along the chosen
 /// core rows; mass that reaches fixed states lands in their classes through the rows' constant masses.

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Graph analyses of a model: topological order (acyclicity) and end components that avoid the goal states.
+/// Graph analyses of a model: topological order (acyclicity), levels, and end components that avoid the goal
+/// states.
 
 #include <optional>
 #include <vector>
@@ -16,5 +17,20 @@ std::optional<std::vector<StateId>> topologicalOrder(const SparseModel& model);
 /// The states from which some policy can stay forever among non-goal states with probability 1 (the union of
 /// the end components outside the absorbing states); empty when every policy is proper (Assumption 1).
 std::vector<StateId> improperStates(const SparseModel& model);
+
+/// The states of an acyclic model grouped into levels: every successor of a level-l state lies on a level below l
+/// (states without rows on level 0). Level l holds the states at positions [start[l], start[l + 1]) of `order`;
+/// an empty `order` stands for the identity (position i is state i).
+struct Levels {
+    std::vector<StateId> order;
+    std::vector<std::size_t> start{0};
+
+    std::size_t numLevels() const { return start.size() - 1; }
+    StateId state(std::size_t position) const { return order.empty() ? StateId(position) : order[position]; }
+};
+
+/// The levels of an acyclic model (level 0: the states without rows; otherwise one more than the highest level
+/// among the successors), the states of a level in increasing order; empty when the model has a cycle.
+std::optional<Levels> levelsOf(const SparseModel& model);
 
 }  // namespace poplar::planner

@@ -27,6 +27,8 @@ struct ProductOptions {
     /// The model's file and line, named by those errors (empty: none).
     base::SourceLocation source;
     ProgressFn progress;
+    /// Threads of the implicit product's exploration (ProductSpace); the stored product is built on one.
+    std::size_t threads = 1;
 };
 
 /// Reachable product MDP x PDFA. Its goal states X_G = {s_bot} x Q have no rows; each carries the class of its q.

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "poplar/model/sparse_model.h"
@@ -30,6 +31,10 @@ class Policy {
     /// The deterministic policy taking shared->base[s], except at the slotted states: own[slot] there. Stores
     /// only `own`, so that many policies that differ at few states are cheap.
     static Policy deterministic(const SparseModel& model, std::shared_ptr<const SharedChoices> shared,
+                                std::vector<RowId> own);
+    /// The same on a model whose state s owns the rows [groupStart[s], groupStart[s + 1]) (a model whose rows
+    /// are not stored, such as an implicit product).
+    static Policy deterministic(std::span<const RowId> groupStart, std::shared_ptr<const SharedChoices> shared,
                                 std::vector<RowId> own);
     /// The policy with probability rowProb[r] on row r; one-hot rows are stored deterministically.
     static Policy stochastic(const SparseModel& model, std::vector<double> rowProb);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "poplar/product/product.h"
+#include "poplar/product/product_space.h"
 #include "poplar/solve/policy.h"
 #include "poplar/solve/simd_level.h"
 
@@ -59,10 +60,15 @@ struct ObjectiveRange {
 };
 
 /// Solver bound to one product: analyses it once (acyclic? improper states?) and then solves many weights.
+/// Policies are on the product's state and row numbering.
 class WeightedSolver {
   public:
     /// Throws ModelError naming states when an end component avoids the goal states (Assumption 1 violated).
     WeightedSolver(const Product& product, const Objectives& objectives, SolverOptions options = {});
+    /// A solver on an implicit product (acyclic by construction): the reduction reads each product state's rows
+    /// once, from the MDP, level by level on options.threads threads; the sweeps visit only the core. Every
+    /// result equals the stored product's within rounding (the numbering of states and rows differs).
+    WeightedSolver(const ProductSpace& space, const Objectives& objectives, SolverOptions options = {});
     ~WeightedSolver();
     WeightedSolver(const WeightedSolver&) = delete;
     WeightedSolver& operator=(const WeightedSolver&) = delete;
@@ -81,7 +87,7 @@ class WeightedSolver {
     /// (the rest stays empty), which saves the policy work when the value alone decides; completed results
     /// equal solve()'s. On cyclic products every result is complete.
     void solveEach(const std::vector<std::vector<double>>& weights, const DecideFn& decide, const TakeFn& take) const;
-    bool acyclic() const { return order_.has_value(); }
+    bool acyclic() const { return space_ != nullptr || order_.has_value(); }
     /// Per objective, its least and greatest value at x0 over all policies: on acyclic products one backward
     /// pass that minimises and maximises every objective at once; otherwise two solves per objective.
     std::vector<ObjectiveRange> objectiveRanges() const;
@@ -91,10 +97,14 @@ class WeightedSolver {
     const std::vector<bool>& structurallyConstant() const { return structurallyConstant_; }
     /// What an acyclic sweep for nonnegative weights visits (all zero on cyclic products).
     SweepSize sweepSize() const;
-    const Product& product() const { return product_; }
     const Objectives& objectives() const { return objectives_; }
 
   private:
+    std::uint32_t numClasses() const { return product_ ? product_->numClasses : space_->numClasses(); }
+    /// The core of the reduction (or without it) for this solver's product.
+    detail::SweepCore buildCore(bool reduce) const;
+    std::vector<ObjectiveRange> acyclicRanges() const;
+    void setStructurallyConstant(ClassMask presentClasses);
     bool needsTiePass(const std::vector<double>& weights) const;
     /// The core a sweep of weights[begin, end) may use: the reduced one when all are nonnegative.
     const detail::SweepCore& coreFor(const std::vector<std::vector<double>>& weights, std::size_t begin,
@@ -114,10 +124,11 @@ class WeightedSolver {
     WeightedResult complete(const Swept& swept, std::size_t lane, const std::vector<double>& w) const;
     WeightedResult solveCyclic(const std::vector<double>& weights) const;
 
-    const Product& product_;
+    const Product* product_ = nullptr;     // the stored product, or
+    const ProductSpace* space_ = nullptr;  // the implicit one
     const Objectives& objectives_;
     SolverOptions options_;
-    std::optional<std::vector<StateId>> order_;
+    std::optional<std::vector<StateId>> order_;  // stored and acyclic
     std::vector<bool> structurallyConstant_;
     std::unique_ptr<const detail::SweepCore> core_;  // acyclic only; reduced when options_.dominanceReduction
     mutable std::once_flag fullCoreOnce_;            // the unreduced core, built for the first negative weight
