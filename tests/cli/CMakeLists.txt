@@ -8,6 +8,11 @@ add_test(NAME "cli: compare" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh
                                      ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: compare" PROPERTIES LABELS cli TIMEOUT 300)
 
+# What `poplar plan` prints: the summary and --table all against plan.json (plan_table.sh).
+add_test(NAME "cli: plan table" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_table.sh $<TARGET_FILE:poplar>
+                                        ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: plan table" PROPERTIES LABELS cli TIMEOUT 300)
+
 # The CLI's own parsing functions.
 poplar_test(cli SOURCES test_number_list.cpp ${PROJECT_SOURCE_DIR}/tools/poplar/number_list.cpp DEPS poplar::base)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools/poplar)

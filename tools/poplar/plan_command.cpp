@@ -1,5 +1,5 @@
-// poplar plan: product, weighted policies, random weights, exact front; prints the paper-style table and
-// writes DIR/plan.json (and optionally every policy as JSON and CSV).
+// poplar plan: product, weighted policies, random weights, exact front; prints a summary (or, with --table all,
+// the paper-style table of every policy) and writes DIR/plan.json (and optionally every policy as JSON and CSV).
 
 #include <cstdio>
 #include <filesystem>
@@ -8,9 +8,9 @@
 #include "model_source.h"
 #include "output_dir.h"
 #include "plan_options.h"
+#include "plan_table.h"
 #include "policy_file.h"
 #include "poplar/base/atomic_file.h"
-#include "poplar/base/format.h"
 #include "poplar/io/policy_io.h"
 #include "poplar/plot/front_plot.h"
 #include "product_estimate.h"
@@ -26,26 +26,8 @@ struct PlanCommandOptions {
     std::string out;
     bool writePolicies = false;
     std::string plot;
+    std::string table = "summary";
 };
-
-void printTable(const planner::Plan& plan) {
-    std::printf("\n%-4s %-8s %-34s %-34s %s\n", "#", "source", "weights", "value vector", "outcomes");
-    auto row = [](std::size_t k, const char* source, const planner::WeightedResult& r) {
-        std::printf("%-4zu %-8s %-34s %-34s %s\n", k + 1, source, base::formatVector(r.weights, 2).c_str(),
-                    base::formatVector(r.value).c_str(), base::formatVector(r.outcomes).c_str());
-    };
-    for (std::size_t k = 0; k < plan.weighted.size(); ++k) row(k, "weights", plan.weighted[k]);
-    for (std::size_t k = 0; k < plan.random.size(); ++k) row(k, "random", plan.random[k]);
-    if (plan.front) {
-        const auto& f = *plan.front;
-        std::printf("\nexact front: %zu vertices, gap %.3g (epsilon %.3g), %zu solves\n", f.vertices.size(), f.gap,
-                    f.epsilon, f.solves);
-        for (std::size_t k = 0; k < f.vertices.size(); ++k)
-            std::printf(
-                "%-4zu %-8s %-34s %-34s %s\n", k + 1, "vertex", base::formatVector(f.vertices[k].weights, 2).c_str(),
-                base::formatVector(f.vertices[k].value).c_str(), base::formatVector(f.vertices[k].outcomes).c_str());
-    }
-}
 
 void writePolicies(const std::filesystem::path& dir, const planner::Plan& plan, const LoadedModel& model) {
     const planner::StateNameFn name = productStateNames(plan.product, model);
@@ -93,7 +75,7 @@ void run(const PlanCommandOptions& o, const GlobalOptions& global) {
                 plan.product.model.numTransitions(), plan.timings.product);
     std::printf("solve: %zu weighted in %.3f s, %zu random in %.3f s, front in %.3f s\n", plan.weighted.size(),
                 plan.timings.weighted, plan.random.size(), plan.timings.random, plan.timings.front);
-    printTable(plan);
+    printPolicies(plan, o.table);
 
     prepareOutputDir(dir);
     base::writeFileAtomically(dir / "plan.json", planner::planToJson(plan, *model.pdfa, request).dump(2) + "\n");
@@ -111,6 +93,10 @@ void registerPlan(CLI::App& app, const GlobalOptions& global) {
     addPlanOptions(*cmd, options->plan);
     cmd->add_option("--out", options->out, "Output folder (default out/<scenario name>)");
     cmd->add_flag("--write-policies", options->writePolicies, "Also write every policy as JSON and CSV");
+    cmd->add_option("--table", options->table,
+                    "What to print about the policies: summary (counts, the front's gap, the --weights policies, the "
+                    "best policy for each objective) or all (every policy as a row)")
+        ->check(CLI::IsMember({"summary", "all"}));
     cmd->add_option("--plot", options->plot,
                     "Write the policies' value vectors as a scatter-plot matrix PNG (front vertices, random and "
                     "given weights; the first --weights policy highlighted)");
