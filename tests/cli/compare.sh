@@ -7,14 +7,8 @@ set -u
 poplar=$1
 scenario=$2/tests/data/scenarios/compare-row.yaml
 orders=$2/tests/data/scenarios/compare-orders.yaml
-out=$(mktemp)
-work=$(mktemp -d)
-trap 'rm -rf "$out" "$work"' EXIT
-failures=0
-fail() {
-    echo "FAIL: $*"
-    failures=$((failures + 1))
-}
+. "$(dirname "$0")/script_lib.sh"
+out=$work/output
 # expect PATTERN: the last run's output has a line matching the extended regular expression.
 expect() { grep -qE -- "$1" "$out" || fail "no line matching '$1' in: $(cat "$out")"; }
 

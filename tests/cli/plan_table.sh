@@ -1,17 +1,11 @@
 #!/usr/bin/env bash
-# What `poplar plan` prints about its policies (docs/cli: README "The CLI"): by default a short summary whose best
-# policy per objective is checked against plan.json (the first front vertex of highest value, found here
-# independently), with --table all one row per policy of plan.json, in its order; plan.json does not depend on
-# --table. Usage: plan_table.sh POPLAR_BINARY SOURCE_DIR
+# What `poplar plan` and `poplar validate` print about their policies (README "The CLI"): by default a short
+# summary, whose best policy per objective is checked against plan.json (the first front vertex of highest value,
+# found here independently); with --table all one row per policy of plan.json or report.json, in its order; the
+# files do not depend on --table. Usage: plan_table.sh POPLAR_BINARY SOURCE_DIR
 set -u
 poplar=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() {
-    echo "FAIL: $*"
-    failures=$((failures + 1))
-}
+. "$(dirname "$0")/script_lib.sh"
 scenario=$work/small.yaml
 sed 's/battery: 12/battery: 4/' "$2/scenarios/garden.yaml" >"$scenario"
 cp "$2/scenarios/garden.pdfa.yaml" "$work/"
@@ -58,6 +52,27 @@ printed = [" ".join(l.split()[:2]) for l in open(w + "/all.txt") if re.match(r"^
 listed = (["weights %d" % (k + 1) for k in range(len(weighted))] + ["random %d" % (k + 1) for k in range(len(random))]
           + ["vertex %d" % (k + 1) for k in range(len(vertices))])
 assert printed == listed, (printed[:5], listed[:5], len(printed), len(listed))
+PY
+# validate: the summary shows the --weights policy and the failed ones; --table all every policy of report.json.
+vargs=(validate "$scenario" --weights 1,1,1,1 --random 30 --seed 3 --engine model --rollouts 300)
+"$poplar" -q "${vargs[@]}" --out "$work/vsummary" >"$work/vsummary.txt" 2>&1
+code=$?
+"$poplar" -q "${vargs[@]}" --out "$work/vall" --table all >"$work/vall.txt" 2>&1
+[ $? -eq $code ] || fail "validate --table all exited otherwise"
+python3 - "$work" <<'PY' || fail "validate's printed policies disagree with report.json"
+import json, re, sys
+w = sys.argv[1]
+report = json.load(open(w + "/vsummary/report.json"))
+policies = [(p["name"], p["verdict"]) for p in report["policies"]]
+assert len(policies) == 31, len(policies)
+assert policies == [(p["name"], p["verdict"]) for p in json.load(open(w + "/vall/report.json"))["policies"]]
+def rows(name):
+    return [" ".join(l.split()[1:3]) for l in open(w + "/" + name) if re.match(r"^[0-9]+ +(weights|random) [0-9]+ ", l)]
+shown = [n for n, v in policies if v == "FAIL" or n.startswith("weights ")]
+assert rows("vsummary.txt") == shown, (rows("vsummary.txt"), shown)
+text = open(w + "/vsummary.txt").read()
+assert "(%d more passed; every policy: --table all" % (len(policies) - len(shown)) in text, text
+assert rows("vall.txt") == [n for n, v in policies], rows("vall.txt")
 PY
 echo "$failures failures"
 [ "$failures" -eq 0 ]

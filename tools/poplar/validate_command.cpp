@@ -44,6 +44,7 @@ struct ValidateOptions {
     double level = 0.95;
     std::string interval = "wilson";
     std::string out;
+    std::string table = "summary";
 };
 
 /// One policy to validate: the planner's prediction and the policies a rollout plays (a mixture draws one).
@@ -122,14 +123,24 @@ plot::BarChart chartOf(const eval::PolicyValidation& v, const eval::ValidationOp
     return chart;
 }
 
-void printSummary(const eval::ValidationResult& r) {
+/// One row per policy with `table` "all" or at most kShownPolicies policies; else the rows of the failed
+/// policies and of the --weights ones (named "weights K" by plannedPolicies), and how many passed unshown.
+void printSummary(const eval::ValidationResult& r, const std::string& table) {
+    constexpr std::size_t kShownPolicies = 10;
+    const bool all = table == "all" || r.policies.size() <= kShownPolicies;
     std::printf("\n%-4s %-14s %-18s %12s %12s %s\n", "#", "policy", "test", "p", "Holm p", "verdict");
+    std::size_t hidden = 0;
     for (std::size_t k = 0; k < r.policies.size(); ++k) {
         const eval::PolicyValidation& v = r.policies[k];
+        if (!all && v.verdict == eval::Verdict::Pass && v.prediction.name.rfind("weights ", 0) != 0) {
+            ++hidden;
+            continue;
+        }
         std::printf("%-4zu %-14s %-18s %12.4g %12.4g %s\n", k + 1, v.prediction.name.c_str(),
                     eval::toString(v.gof.method), v.gof.pValue, v.adjustedPValue, eval::toString(v.verdict));
         for (const std::string& reason : v.reasons) std::printf("     %s\n", reason.c_str());
     }
+    if (hidden != 0) std::printf("(%zu more passed; every policy: --table all, and the reports)\n", hidden);
     std::printf("\nverdict: %s (%zu of %zu policies failed)\n", eval::toString(r.verdict), r.failures(),
                 r.policies.size());
 }
@@ -201,7 +212,7 @@ void run(const ValidateOptions& o, const GlobalOptions& global) {
         eval::validate(model.pdfa->classNames(), plan.objectives, predictions, tallies, vo);
     std::printf("rollouts took %.1f s (%.0f per second)\n", seconds,
                 seconds > 0 ? double(rollouts * predictions.size()) / seconds : 0.0);
-    printSummary(result);
+    printSummary(result, o.table);
 
     eval::ReportContext context;
     context.scenario = model.name();
@@ -256,6 +267,10 @@ void registerValidate(CLI::App& app, const GlobalOptions& global) {
         ->check(CLI::IsMember({"wilson", "clopper-pearson"}));
     cmd->add_option("--level", options->level, "Confidence level of the intervals")->check(CLI::Range(0.5, 0.9999));
     cmd->add_option("--out", options->out, "Output folder (default out/<scenario name>/validation)");
+    cmd->add_option("--table", options->table,
+                    "What to print: summary (every policy when at most 10, else the failed and the --weights ones) "
+                    "or all (every policy)")
+        ->check(CLI::IsMember({"summary", "all"}));
     cmd->callback([options, &global] { run(*options, global); });
 }
 
