@@ -2,4 +2,4 @@
 # through poplar::rollout's World and WorldFormat (the CLI hands it the garden's), never the garden itself.
 poplar_module(regression
     PUBLIC_DEPS poplar::validation poplar::rollout poplar::automata poplar::product nlohmann_json::nlohmann_json
-    PRIVATE_DEPS poplar::base poplar::io poplar::solve yaml-cpp)
+    PRIVATE_DEPS poplar::base poplar::io poplar::model poplar::solve yaml-cpp)

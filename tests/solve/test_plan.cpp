@@ -80,6 +80,25 @@ TEST_CASE("makePlan: weights, random weights, front and mixtures", "[plan]") {
     CHECK(j["mixtures"][0]["vertices"].size() == 2);
 }
 
+TEST_CASE("makePlan on the implicit product: the stored plan's sizes, policies and front", "[plan]") {
+    const LabeledMdp mdp = smallMdp();
+    const Pdfa pdfa = parsePdfa(kPdfa, "small.pdfa.yaml");
+    PlanRequest req;
+    req.weights = {{1, 0, 0}, {0, 1, 0}, {1, 1, 1}};
+    req.front = true;
+    const StoredMdpRows rows(mdp);
+    const Plan stored = makePlan(mdp, pdfa, req), implicit = makePlan(rows, pdfa, req);
+    REQUIRE(implicit.space);
+    CHECK(implicit.product.model.numStates() == 0);  // nothing stored
+    const nlohmann::json js = planToJson(stored, pdfa, req), ji = planToJson(implicit, pdfa, req);
+    CHECK(ji["model"] == js["model"]);
+    CHECK(js["model"]["product_transitions"] == stored.product.model.numTransitions());
+    REQUIRE(implicit.weighted.size() == 3);
+    for (std::size_t k = 0; k < 3; ++k) CHECK(implicit.weighted[k].outcomes == stored.weighted[k].outcomes);
+    REQUIRE(implicit.front);
+    CHECK(implicit.front->vertices.size() == stored.front->vertices.size());
+}
+
 TEST_CASE("makePlan under the strong order: the up-sets as objectives, in plan.json", "[plan]") {
     const LabeledMdp mdp = smallMdp();
     const Pdfa pdfa = parsePdfa(kPdfa, "small.pdfa.yaml");

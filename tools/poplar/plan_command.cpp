@@ -11,7 +11,9 @@
 #include "plan_table.h"
 #include "policy_file.h"
 #include "poplar/base/atomic_file.h"
+#include "poplar/base/errors.h"
 #include "poplar/io/policy_io.h"
+#include "poplar/model/mdp_rows.h"
 #include "poplar/plot/front_plot.h"
 #include "product_estimate.h"
 #include "progress_bar.h"
@@ -27,7 +29,23 @@ struct PlanCommandOptions {
     bool writePolicies = false;
     std::string plot;
     std::string table = "summary";
+    std::string product = "auto";  ///< auto, implicit or stored
 };
+
+/// Whether to plan on the implicit product (its transitions never stored): --product implicit, or auto when the
+/// MDP is acyclic, the PDFA has at most 64 states and no policies are written (they need the stored product).
+bool useImplicit(const PlanCommandOptions& o, const planner::MdpRows& rows, const planner::Pdfa& pdfa) {
+    if (o.product == "stored") return false;
+    const bool supported = planner::ProductSpace::supports(rows, pdfa);
+    if (o.product == "auto") return supported && !o.writePolicies;
+    if (o.writePolicies)
+        throw base::InputError("--write-policies needs the stored product: give --product stored or auto");
+    if (!supported)
+        throw base::InputError(
+            "--product implicit needs an acyclic MDP (every step other than stop lowers the battery) and a PDFA of "
+            "at most 64 states");
+    return true;
+}
 
 void writePolicies(const std::filesystem::path& dir, const planner::Plan& plan, const LoadedModel& model) {
     const planner::StateNameFn name = productStateNames(plan.product, model);
@@ -66,15 +84,20 @@ void run(const PlanCommandOptions& o, const GlobalOptions& global) {
     std::printf("MDP: %u states, %zu transitions (built in %.3f s)\n", model.mdp().numStates(),
                 model.mdp().model().numTransitions(), model.mdpSeconds);
     planner::PlanRequest request = makeRequest(o.plan, model);
-    announceProduct(model, request.productOptions.maxStates, global.verbose);
+    const planner::StoredMdpRows rows(model.mdp());
+    const bool implicit = useImplicit(o, rows, *model.pdfa);
+    if (!implicit) announceProduct(model, request.productOptions.maxStates, global.verbose);
     ProgressBar bar("product", global.quiet);
     request.productOptions.progress = bar.callback();
     request.frontOptions.progress = bar.callback();
-    planner::Plan plan = planner::makePlan(model.mdp(), *model.pdfa, request, model.mdpSeconds);
-    std::printf("product: %u states, %zu transitions (built in %.3f s)\n", plan.product.model.numStates(),
-                plan.product.model.numTransitions(), plan.timings.product);
-    std::printf("solve: %zu weighted in %.3f s, %zu random in %.3f s, front in %.3f s\n", plan.weighted.size(),
-                plan.timings.weighted, plan.random.size(), plan.timings.random, plan.timings.front);
+    const planner::Plan plan = implicit ? planner::makePlan(rows, *model.pdfa, request, model.mdpSeconds)
+                                        : planner::makePlan(model.mdp(), *model.pdfa, request, model.mdpSeconds);
+    std::printf("product%s: %zu states, %llu transitions (%s in %.3f s)\n", implicit ? " (implicit)" : "",
+                plan.sizes.productStates, static_cast<unsigned long long>(plan.sizes.productTransitions),
+                implicit ? "explored, not stored," : "built", plan.timings.product);
+    std::printf("solve: set-up in %.3f s, %zu weighted in %.3f s, %zu random in %.3f s, front in %.3f s\n",
+                plan.timings.setup, plan.weighted.size(), plan.timings.weighted, plan.random.size(),
+                plan.timings.random, plan.timings.front);
     printPolicies(plan, o.table);
 
     prepareOutputDir(dir);
@@ -97,6 +120,10 @@ void registerPlan(CLI::App& app, const GlobalOptions& global) {
                     "What to print about the policies: summary (counts, the front's gap, the --weights policies, the "
                     "best policy for each objective) or all (every policy as a row)")
         ->check(CLI::IsMember({"summary", "all"}));
+    cmd->add_option("--product", options->product,
+                    "auto (default): the implicit product, whose transitions are never stored, when the MDP is "
+                    "acyclic and no policies are written, else the stored one; implicit; or stored")
+        ->check(CLI::IsMember({"auto", "implicit", "stored"}));
     cmd->add_option("--plot", options->plot,
                     "Write the policies' value vectors as a scatter-plot matrix PNG (front vertices, random and "
                     "given weights; the first --weights policy highlighted)");

@@ -63,6 +63,7 @@ planner::PlanRequest makeRequest(const PlanOptions& o, const LoadedModel& model)
     r.productOptions.maxStates = o.maxStates;
     limitProduct(model, r.productOptions);
     r.solverOptions.threads = static_cast<std::size_t>(sim::defaultThreads());
+    r.productOptions.threads = r.solverOptions.threads;
     return r;
 }
 

@@ -12,7 +12,9 @@
 #include "poplar/base/text_file.h"
 #include "poplar/base/yaml_reader.h"
 #include "poplar/io/pdfa_yaml.h"
+#include "poplar/model/mdp_rows.h"
 #include "poplar/product/orders.h"
+#include "poplar/product/product_space.h"
 #include "poplar/rollout/rollout_policy.h"
 #include "poplar/solve/plan.h"
 #include "poplar/validation/rollout_tally.h"
@@ -214,12 +216,19 @@ Observed observe(const RegressionCase& c, const RegressionOptions& options) {
         request.front = e.front && e.front->order.order == order;
         if (request.front) request.frontOptions.epsilon = e.front->epsilon.value;
         request.solverOptions.threads = static_cast<std::size_t>(std::max(1, options.threads));
-        const planner::Plan plan = planner::makePlan(c.world->mdp(), c.pdfa, request);
+        request.productOptions.threads = request.solverOptions.threads;
+        // As `poplar plan`: the implicit product unless rollouts need the stored one.
+        const planner::StoredMdpRows rows(c.world->mdp());
+        const bool implicit = std::none_of(e.validations.begin(), e.validations.end(),
+                                           [&](const ValidationExpectation& v) { return v.order.order == order; }) &&
+                              planner::ProductSpace::supports(rows, c.pdfa);
+        const planner::Plan plan =
+            implicit ? planner::makePlan(rows, c.pdfa, request) : planner::makePlan(c.world->mdp(), c.pdfa, request);
 
-        o.sizes[static_cast<std::size_t>(ModelSize::MdpStates)] = plan.mdpStates;
-        o.sizes[static_cast<std::size_t>(ModelSize::MdpTransitions)] = plan.mdpTransitions;
-        o.sizes[static_cast<std::size_t>(ModelSize::ProductStates)] = plan.product.model.numStates();
-        o.sizes[static_cast<std::size_t>(ModelSize::ProductTransitions)] = plan.product.model.numTransitions();
+        o.sizes[static_cast<std::size_t>(ModelSize::MdpStates)] = plan.sizes.mdpStates;
+        o.sizes[static_cast<std::size_t>(ModelSize::MdpTransitions)] = plan.sizes.mdpTransitions;
+        o.sizes[static_cast<std::size_t>(ModelSize::ProductStates)] = plan.sizes.productStates;
+        o.sizes[static_cast<std::size_t>(ModelSize::ProductTransitions)] = plan.sizes.productTransitions;
         for (std::size_t k = 0; k < e.policies.size(); ++k)
             if (e.policies[k].order.order == order)
                 o.policies[k] = {plan.weighted[policyAt[k]].value, plan.weighted[policyAt[k]].outcomes};

@@ -38,7 +38,7 @@ bool ProductSpace::supports(const MdpRows& mdp, const Pdfa& pdfa) {
 }
 
 ProductSpace::ProductSpace(const MdpRows& mdp, const Pdfa& pdfa, const ProductOptions& options)
-    : mdp_(mdp), pdfa_(pdfa), levels_(*mdp.levels()) {
+    : mdp_(&mdp), pdfa_(&pdfa), levels_(mdp.levels()) {
     POPLAR_ASSERT(supports(mdp, pdfa), "the implicit product needs an acyclic MDP and at most 64 PDFA states");
     const std::uint64_t n = mdp.numStates();
     checkBudget(options, n * kBytesPerMdpState, "exploring the product of " + std::to_string(n) + " MDP states");
@@ -57,22 +57,22 @@ ProductSpace::ProductSpace(const MdpRows& mdp, const Pdfa& pdfa, const ProductOp
 }
 
 void ProductSpace::explore(const ProductOptions& options) {
-    mask_.assign(mdp_.numStates(), 0);
-    const StateId s0 = mdp_.initial();
-    mask_[s0] = std::uint64_t{1} << step(pdfa_.initial(), s0);
+    mask_.assign(mdp_->numStates(), 0);
+    const StateId s0 = mdp_->initial();
+    mask_[s0] = std::uint64_t{1} << step(pdfa_->initial(), s0);
     // Level by level from the top: a state's mask is complete once every level above it is done.
     std::atomic<std::uint64_t> states{0}, mdpTransitions{0}, rows{0}, transitions{0};
     std::size_t done = 0;
-    for (std::size_t level = levels_.numLevels(); level-- > 0;) {
-        const std::size_t begin = levels_.start[level], count = levels_.start[level + 1] - begin;
+    for (std::size_t level = levels_->numLevels(); level-- > 0;) {
+        const std::size_t begin = levels_->start[level], count = levels_->start[level + 1] - begin;
         base::forEachRange(count, kChunksPerLevel, options.threads, [&](std::size_t, std::size_t from, std::size_t to) {
             RowScratch scratch;
             std::uint64_t localStates = 0, localMdp = 0, localRows = 0, localTransitions = 0;
             for (std::size_t pos = begin + from; pos < begin + to; ++pos) {
-                const StateId s = levels_.state(pos);
+                const StateId s = levels_->state(pos);
                 const std::uint64_t m = std::atomic_ref<std::uint64_t>(mask_[s]).load(std::memory_order_relaxed);
                 if (m == 0) continue;
-                const StateRows r = mdp_.rows(s, scratch);
+                const StateRows r = mdp_->rows(s, scratch);
                 const std::uint64_t pairs = __builtin_popcountll(m);
                 ++localStates;
                 localMdp += r.numEntries();
@@ -80,7 +80,7 @@ void ProductSpace::explore(const ProductOptions& options) {
                 localTransitions += pairs * r.numEntries();
                 for (std::uint32_t e = r.rowStart.front(); e < r.rowStart.back(); ++e) {
                     const StateId t = r.successors[e];
-                    const std::uint64_t reached = t == mdp_.terminal() ? m : image(pdfa_, m, symbol_[t]);
+                    const std::uint64_t reached = t == mdp_->terminal() ? m : image(*pdfa_, m, symbol_[t]);
                     std::atomic_ref<std::uint64_t> target(mask_[t]);
                     if ((target.load(std::memory_order_relaxed) & reached) != reached)
                         target.fetch_or(reached, std::memory_order_relaxed);
@@ -92,7 +92,7 @@ void ProductSpace::explore(const ProductOptions& options) {
             transitions += localTransitions;
         });
         done += count;
-        if (options.progress) options.progress(done, mdp_.numStates());
+        if (options.progress) options.progress(done, mdp_->numStates());
     }
     // The termination state (on level 0, without rows) was counted there if reached.
     reachableMdp_ = {static_cast<std::size_t>(states.load()), static_cast<std::size_t>(mdpTransitions.load())};
@@ -110,19 +110,19 @@ void ProductSpace::number(const ProductOptions& options) {
     if (total >= UINT32_MAX) throw base::LimitError(options.source, "the product has more than 2^32 states");
     if (rows_ >= UINT32_MAX) throw base::LimitError(options.source, "the product has more than 2^32 choices");
     checkBudget(options, total * kBytesPerState, "the product's " + std::to_string(total) + " states");
-    first_.assign(mdp_.numStates(), 0);
-    levelRange_.assign(levels_.numLevels(), {});
+    first_.assign(mdp_->numStates(), 0);
+    levelRange_.assign(levels_->numLevels(), {});
     mdpState_.reserve(total);
     pdfaState_.reserve(total);
     groupStart_.reserve(total + 1);
-    for (std::size_t level = levels_.numLevels(); level-- > 0;) {
+    for (std::size_t level = levels_->numLevels(); level-- > 0;) {
         levelRange_[level].begin = numStates();
-        for (std::size_t pos = levels_.start[level]; pos < levels_.start[level + 1]; ++pos) {
-            const StateId s = levels_.state(pos);
+        for (std::size_t pos = levels_->start[level]; pos < levels_->start[level + 1]; ++pos) {
+            const StateId s = levels_->state(pos);
             first_[s] = numStates();
-            if (mask_[s] != 0 && s != mdp_.terminal() && !pdfa_.inAlphabet(symbol_[s]))
-                throw detail::labelOutsideAlphabet(pdfa_, mdp_.stateName(s), mdp_.label(s), mdp_.propositions());
-            const std::uint32_t choices = mask_[s] ? mdp_.numChoices(s) : 0;
+            if (mask_[s] != 0 && s != mdp_->terminal() && !pdfa_->inAlphabet(symbol_[s]))
+                throw detail::labelOutsideAlphabet(*pdfa_, mdp_->stateName(s), mdp_->label(s), mdp_->propositions());
+            const std::uint32_t choices = mask_[s] ? mdp_->numChoices(s) : 0;
             for (std::uint64_t m = mask_[s]; m != 0; m &= m - 1) {
                 mdpState_.push_back(s);
                 pdfaState_.push_back(static_cast<std::uint32_t>(__builtin_ctzll(m)));
@@ -131,8 +131,8 @@ void ProductSpace::number(const ProductOptions& options) {
         }
         levelRange_[level].end = numStates();
     }
-    const StateId s0 = mdp_.initial();
-    initial_ = index(s0, step(pdfa_.initial(), s0));
+    const StateId s0 = mdp_->initial();
+    initial_ = index(s0, step(pdfa_->initial(), s0));
 }
 
 void ProductSpace::successors(const StateRows& rows, std::uint32_t q, std::vector<StateId>& out) const {
@@ -146,13 +146,13 @@ void ProductSpace::successors(const StateRows& rows, std::uint32_t q, std::vecto
 
 void ProductSpace::forEachLevelUp(std::size_t threads, std::size_t chunks, const VisitFn& visit,
                                   const std::function<void(std::size_t)>& levelDone) const {
-    for (std::size_t level = 0; level < levels_.numLevels(); ++level) {
-        const std::size_t begin = levels_.start[level], count = levels_.start[level + 1] - begin;
+    for (std::size_t level = 0; level < levels_->numLevels(); ++level) {
+        const std::size_t begin = levels_->start[level], count = levels_->start[level + 1] - begin;
         base::forEachRange(count, chunks, threads, [&](std::size_t chunk, std::size_t from, std::size_t to) {
             RowScratch scratch;
             for (std::size_t pos = begin + from; pos < begin + to; ++pos) {
-                const StateId s = levels_.state(pos);
-                if (mask_[s] != 0) visit(chunk, s, mdp_.rows(s, scratch));
+                const StateId s = levels_->state(pos);
+                if (mask_[s] != 0) visit(chunk, s, mdp_->rows(s, scratch));
             }
         });
         levelDone(level);
@@ -160,7 +160,7 @@ void ProductSpace::forEachLevelUp(std::size_t threads, std::size_t chunks, const
 }
 
 std::string ProductSpace::stateName(StateId x) const {
-    return "(" + mdp_.stateName(mdpState_[x]) + ", " + pdfa_.states()[pdfaState_[x]] + ")";
+    return "(" + mdp_->stateName(mdpState_[x]) + ", " + pdfa_->states()[pdfaState_[x]] + ")";
 }
 
 std::vector<ClassMask> reachableClasses(const Pdfa& pdfa) {

@@ -32,33 +32,24 @@ nlohmann::json policyJson(const WeightedResult& r, const Pdfa& pdfa, const std::
             {"gap", r.gap}};
 }
 
-/// The solver's arrays; an allocation that fails is a LimitError at the model's file and line.
-WeightedSolver solverFor(const Product& product, const Objectives& objectives, const PlanRequest& request) {
+/// The solver of a stored or implicit product; an allocation that fails is a LimitError at the model's file and
+/// line.
+template <class ProductModel>
+WeightedSolver solverFor(const ProductModel& product, const Plan& plan, const PlanRequest& request) {
     try {
-        return WeightedSolver(product, objectives, request.solverOptions);
+        return WeightedSolver(product, plan.objectives, request.solverOptions);
     } catch (const std::bad_alloc&) {
         throw base::LimitError(request.productOptions.source,
                                "out of memory while preparing the solver for the product of " +
-                                   std::to_string(product.model.numStates()) + " states and " +
-                                   std::to_string(product.model.numTransitions()) +
+                                   std::to_string(plan.sizes.productStates) + " states and " +
+                                   std::to_string(plan.sizes.productTransitions) +
                                    " transitions; use a smaller MDP or PDFA, or more memory");
     }
 }
 
-}  // namespace
-
-Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& request, double mdpSeconds) {
-    Plan plan;
-    plan.timings.mdp = mdpSeconds;
-    plan.mdpStates = mdp.numStates();
-    plan.mdpTransitions = mdp.model().numTransitions();
+/// The request's policies, given the product and its objectives.
+void solveRequest(Plan& plan, const WeightedSolver& solver, const PlanRequest& request) {
     auto t = std::chrono::steady_clock::now();
-    plan.product = buildProduct(mdp, pdfa, request.productOptions);
-    plan.objectives = makeObjectives(pdfa, request.order);
-    plan.timings.product = secondsSince(t);
-
-    const WeightedSolver solver = solverFor(plan.product, plan.objectives, request);
-    t = std::chrono::steady_clock::now();
     plan.weighted = solver.solveMany(request.weights);
     plan.timings.weighted = secondsSince(t);
     t = std::chrono::steady_clock::now();
@@ -66,18 +57,51 @@ Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& reques
     plan.timings.random = secondsSince(t);
     t = std::chrono::steady_clock::now();
     if (request.front || !request.targets.empty()) plan.front = computeFront(solver, request.frontOptions);
-    for (const auto& t : request.targets) plan.mixtures.push_back(mixtureFor(*plan.front, t));
+    for (const auto& target : request.targets) plan.mixtures.push_back(mixtureFor(*plan.front, target));
     plan.timings.front = secondsSince(t);
+}
+
+}  // namespace
+
+Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& request, double mdpSeconds) {
+    Plan plan;
+    plan.timings.mdp = mdpSeconds;
+    auto t = std::chrono::steady_clock::now();
+    plan.product = buildProduct(mdp, pdfa, request.productOptions);
+    plan.objectives = makeObjectives(pdfa, request.order);
+    plan.timings.product = secondsSince(t);
+    const SparseModel& m = plan.product.model;
+    plan.sizes = {mdp.numStates(), mdp.model().numTransitions(), m.numStates(), m.numRows(), m.numTransitions()};
+    t = std::chrono::steady_clock::now();
+    const WeightedSolver solver = solverFor(plan.product, plan, request);
+    plan.timings.setup = secondsSince(t);
+    solveRequest(plan, solver, request);
+    return plan;
+}
+
+Plan makePlan(const MdpRows& mdp, const Pdfa& pdfa, const PlanRequest& request, double mdpSeconds) {
+    Plan plan;
+    plan.timings.mdp = mdpSeconds;
+    auto t = std::chrono::steady_clock::now();
+    const ProductSpace& space = plan.space.emplace(mdp, pdfa, request.productOptions);
+    plan.objectives = makeObjectives(pdfa, request.order);
+    plan.timings.product = secondsSince(t);
+    const MdpSize size = mdp.storedSize().value_or(space.reachableMdp());
+    plan.sizes = {size.states, size.transitions, space.numStates(), space.numRows(), space.numTransitions()};
+    t = std::chrono::steady_clock::now();
+    const WeightedSolver solver = solverFor(space, plan, request);
+    plan.timings.setup = secondsSince(t);
+    solveRequest(plan, solver, request);
     return plan;
 }
 
 nlohmann::json planToJson(const Plan& plan, const Pdfa& pdfa, const PlanRequest& request) {
     nlohmann::json j;
-    j["model"] = {{"mdp_states", plan.mdpStates},
-                  {"mdp_transitions", plan.mdpTransitions},
-                  {"product_states", plan.product.model.numStates()},
-                  {"product_choices", plan.product.model.numRows()},
-                  {"product_transitions", plan.product.model.numTransitions()}};
+    j["model"] = {{"mdp_states", plan.sizes.mdpStates},
+                  {"mdp_transitions", plan.sizes.mdpTransitions},
+                  {"product_states", plan.sizes.productStates},
+                  {"product_choices", plan.sizes.productChoices},
+                  {"product_transitions", plan.sizes.productTransitions}};
     j["classes"] = pdfa.classNames();
     j["order"] = toString(plan.objectives.order);
     j["objectives"] = nlohmann::json::array();
@@ -121,11 +145,9 @@ nlohmann::json planToJson(const Plan& plan, const Pdfa& pdfa, const PlanRequest&
         j["mixtures"].push_back(
             {{"target", request.targets[k]}, {"vertices", m.vertex}, {"weights", m.weight}, {"value", m.value}});
     }
-    j["timings_seconds"] = {{"mdp", plan.timings.mdp},
-                            {"product", plan.timings.product},
-                            {"weighted", plan.timings.weighted},
-                            {"random", plan.timings.random},
-                            {"front", plan.timings.front}};
+    j["timings_seconds"] = {
+        {"mdp", plan.timings.mdp},           {"product", plan.timings.product}, {"solver_setup", plan.timings.setup},
+        {"weighted", plan.timings.weighted}, {"random", plan.timings.random},   {"front", plan.timings.front}};
     return j;
 }
 

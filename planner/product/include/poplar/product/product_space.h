@@ -34,8 +34,8 @@ class ProductSpace {
     /// Requires supports(mdp, pdfa). The space refers to `mdp` and `pdfa`, which must outlive it.
     ProductSpace(const MdpRows& mdp, const Pdfa& pdfa, const ProductOptions& options = {});
 
-    const MdpRows& mdp() const { return mdp_; }
-    const Pdfa& pdfa() const { return pdfa_; }
+    const MdpRows& mdp() const { return *mdp_; }
+    const Pdfa& pdfa() const { return *pdfa_; }
 
     /// Product states are numbered level by level from the top (x0's level) down, within a level by the MDP's
     /// level order and then by q; every successor has a larger id, the goal states come last.
@@ -43,15 +43,15 @@ class ProductSpace {
     RowId numRows() const { return groupStart_.back(); }
     std::uint64_t numTransitions() const { return transitions_; }
     StateId initial() const { return initial_; }
-    std::uint32_t numClasses() const { return pdfa_.numClasses(); }
+    std::uint32_t numClasses() const { return pdfa_->numClasses(); }
     /// The reachable part of the MDP: its states (the termination state included) and their transitions.
     MdpSize reachableMdp() const { return reachableMdp_; }
 
     StateId mdpState(StateId x) const { return mdpState_[x]; }
     std::uint32_t pdfaState(StateId x) const { return pdfaState_[x]; }
-    bool isGoal(StateId x) const { return mdpState_[x] == mdp_.terminal(); }
+    bool isGoal(StateId x) const { return mdpState_[x] == mdp_->terminal(); }
     /// The class of goal state x.
-    std::uint32_t goalClass(StateId x) const { return pdfa_.classOf(pdfaState_[x]); }
+    std::uint32_t goalClass(StateId x) const { return pdfa_->classOf(pdfaState_[x]); }
     /// Product state x owns the product rows [groupStart[x], groupStart[x + 1]), one per row of its MDP state.
     const std::vector<RowId>& groupStart() const { return groupStart_; }
 
@@ -63,10 +63,10 @@ class ProductSpace {
     }
     /// The PDFA state after entering s from q: delta(q, L(s)), and q itself at the termination state.
     std::uint32_t step(std::uint32_t q, StateId s) const {
-        return s == mdp_.terminal() ? q : pdfa_.next(q, symbol_[s]);
+        return s == mdp_->terminal() ? q : pdfa_->next(q, symbol_[s]);
     }
     /// The MDP's levels; product level l holds the product states of the MDP states of level l.
-    const Levels& levels() const { return levels_; }
+    const Levels& levels() const { return *levels_; }
     StateRange levelRange(std::size_t level) const { return levelRange_[level]; }
 
     /// The product successors of the product state (s, q) with MDP rows `rows` (those of s): out[e] for the e-th
@@ -90,9 +90,9 @@ class ProductSpace {
     void explore(const ProductOptions& options);
     void number(const ProductOptions& options);
 
-    const MdpRows& mdp_;
-    const Pdfa& pdfa_;
-    const Levels& levels_;
+    const MdpRows* mdp_;
+    const Pdfa* pdfa_;
+    const Levels* levels_;
     std::vector<std::uint32_t> symbol_;  // per MDP state: its label over the PDFA's propositions
     std::vector<std::uint64_t> mask_;    // per MDP state: the reachable q
     std::vector<StateId> first_;         // per reachable MDP state: the product state of its lowest q

@@ -11,7 +11,9 @@
 
 #include "poplar/automata/pdfa.h"
 #include "poplar/model/labeled_mdp.h"
+#include "poplar/model/mdp_rows.h"
 #include "poplar/product/product.h"
+#include "poplar/product/product_space.h"
 #include "poplar/solve/pareto.h"
 
 namespace poplar::planner {
@@ -28,25 +30,38 @@ struct PlanRequest {
     ProductOptions productOptions;
 };
 
-/// Wall-clock seconds of each phase.
+/// Wall-clock seconds of each phase; `setup` is the solver's analysis of the product (the dominance reduction).
 struct PlanTimings {
-    double mdp = 0, product = 0, weighted = 0, random = 0, front = 0;
+    double mdp = 0, product = 0, setup = 0, weighted = 0, random = 0, front = 0;
+};
+
+/// The sizes of the MDP and of the product as buildProduct builds it, counted also when the product's
+/// transitions are never stored.
+struct ModelSizes {
+    std::size_t mdpStates = 0, mdpTransitions = 0;
+    std::size_t productStates = 0, productChoices = 0;
+    std::uint64_t productTransitions = 0;
 };
 
 /// Everything a plan computed; owns its product so policies stay meaningful.
 struct Plan {
-    Product product;
+    Product product;                    ///< the stored product (makePlan on a LabeledMdp), else empty
+    std::optional<ProductSpace> space;  ///< the implicit product (makePlan on MdpRows); policies are on it
     Objectives objectives;
     std::vector<WeightedResult> weighted;  ///< one per requested weight vector, in order
     std::vector<WeightedResult> random;    ///< one per random weight vector
     std::optional<Front> front;
     std::vector<Mixture> mixtures;  ///< one per target: vertex policies to mix
     PlanTimings timings;
-    std::size_t mdpStates = 0, mdpTransitions = 0;
+    ModelSizes sizes;
 };
 
-/// Runs the request. `mdpSeconds` is the time the caller spent building the MDP (reported).
+/// Runs the request on the stored product. `mdpSeconds` is the time the caller spent building the MDP (reported).
 Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& request, double mdpSeconds = 0);
+/// Runs the request on the implicit product of `mdp` (ProductSpace::supports(mdp, pdfa) must hold): the
+/// product's transitions are never stored, and every result equals the stored product's within rounding. The
+/// plan refers to `mdp` and `pdfa`, which must outlive it.
+Plan makePlan(const MdpRows& mdp, const Pdfa& pdfa, const PlanRequest& request, double mdpSeconds = 0);
 
 /// plan.json: model sizes, classes, the order and its objectives (name and classes), policies (weights, value,
 /// outcomes, source), the front, timings.
