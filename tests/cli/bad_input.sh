@@ -109,7 +109,8 @@ bad "--tra/--lab need --pdfa" plan --tra "$prism/small.tra" --lab "$prism/small.
 bad "preferences: the scenario names no preference automaton; add the key or give --pdfa" plan "$nopref" "$out"
 # Memory: the garden MDP is counted before it is allocated and refused above --max-memory (MiB); the same for the
 # product's index. Without sanitizers (which reserve terabytes of address space), the issue's case: a 64x64 garden
-# with battery 44 under a 3 GB address-space limit is refused with exit 2 instead of std::bad_alloc.
+# with battery 44 under a 3 GB address-space limit is refused with exit 2 instead of std::bad_alloc (the stored
+# product's index; the implicit product, which --product auto takes, plans it within the limit).
 bad "garden.yaml:5: garden: the garden MDP would have 10460 states" plan "$garden" --max-memory 1 "$out"
 bad "garden.yaml:5: garden: the garden MDP would have 10460 states" validate "$garden" --max-memory 1 "$out"
 bad "--max-memory: Value 0 not in range" plan "$garden" --max-memory 0 "$out"
@@ -119,7 +120,7 @@ if [ "$sanitized" != sanitized ]; then
     poplar="$inputs/limited-poplar"
     printf '#!/usr/bin/env bash\nulimit -v 3000000\nexec "%s" "$@"\n' "$real_poplar" >"$poplar"
     chmod +x "$poplar"
-    bad "big.yaml:5: garden: " plan "$big" "$out"
+    bad "big.yaml:5: garden: " plan "$big" --product stored "$out"
     poplar=$real_poplar
 fi
 # A PDFA proposition the model lacks (a typo: tulp for tulip) would never be true.
@@ -264,9 +265,10 @@ ls -A "$work/result" | grep -q '\.tmp\.\|probe' && fail "temporary files left in
 mkdir -p "$work/empty"
 run 0 "" export "$small" --format dot --out "$work/empty"
 [ -f "$work/empty/.poplar-output" ] && [ -f "$work/empty/pdfa.dot" ] || fail "an empty folder was not used"
-# Verbose: the memory estimate before the product is built (10460 MDP states x 6 PDFA states = 62760 pairs).
+# Verbose: the memory estimate before the stored product is built (10460 MDP states x 6 PDFA states = 62760 pairs).
 cases=$((cases + 1))
-(cd "$work" && "$poplar" -v -q plan "$garden" --out "$work/result" >"$work/verbose" 2>&1) || fail "verbose plan failed"
+(cd "$work" && "$poplar" -v -q plan "$garden" --product stored --out "$work/result" >"$work/verbose" 2>&1) ||
+    fail "verbose plan failed"
 grep -q "product memory estimate: at most 62760 states, .* (of which the (s, q) index of 62760 pairs: 0.2 MiB)" \
     "$work/verbose" || fail "no memory estimate in verbose mode: $(grep -i estimate "$work/verbose")"
 
