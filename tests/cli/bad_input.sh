@@ -256,6 +256,61 @@ early "policy.txt: --policy-file: expected a policy file written by plan --write
 early "--policy-file runs a saved policy: give it without --weights" validate "$small" --policy-file "$saved.json" --front "$out"
 early "--policy-file runs a saved policy" simulate "$small" --policy-file "$saved.json" --policy 2 "$out"
 
+# prefs: bad specifications, options and traces (exit 2, file:line, nothing written); specifications as --pdfa and
+# as a scenario's preferences.
+gspec="$src/scenarios/garden.prefs.yaml"
+printf 'propositions: [a, b]\nformulas:\n  fa: "F (a &"\n' >"$inputs/syntax.prefs.yaml"
+printf 'propositions: [a, b]\nformulas:\n  fa: "F rose"\n' >"$inputs/unknown-prop.prefs.yaml"
+printf 'propositions: [a, b]\nformulas:\n  fa: "F a"\n  fb: "F b"\npreferences: ["fa > fb", "fb > fa"]\n' >"$inputs/cycle.prefs.yaml"
+printf 'propositions: [a, b]\nformulas:\n  fa: "F a"\ncomplete: none\n' >"$inputs/incomplete.prefs.yaml"
+printf 'prefltlf 2\nF a\n>, 0, 1\n' >"$inputs/short.prefltlf"
+sed 's/^preferences: garden.pdfa.yaml/preferences: '"$(echo "$inputs" | sed 's/\//\\\//g')"'\/cycle.prefs.yaml/' "$garden" >"$inputs/spec-scenario.yaml"
+bad "syntax.prefs.yaml:3: formulas.fa: " prefs "$inputs/syntax.prefs.yaml" "$out"
+bad "unknown-prop.prefs.yaml:3: formulas.fa: " prefs "$inputs/unknown-prop.prefs.yaml" "$out"
+bad "cycle.prefs.yaml:5: " prefs "$inputs/cycle.prefs.yaml" "$out"
+bad "incomplete.prefs.yaml:4: complete: the formulas do not cover every trace" prefs "$inputs/incomplete.prefs.yaml" "$out"
+incomplete="$work/stderr-$cases"
+bad "short.prefltlf:" prefs "$inputs/short.prefltlf" "$out"
+bad "--semantics: unknown semantics 'maxae'" prefs "$gspec" --semantics maxae "$out"
+bad "--complete: " prefs "$gspec" --complete all "$out"
+bad "--alphabet: unknown alphabet 'singleton'" prefs "$gspec" --alphabet singleton "$out"
+bad "--trace \"tulip;rose\": label 2: unknown proposition 'rose'" prefs "$gspec" --trace "tulip;rose" "$out"
+bad "--trace \"tulip,daisy\": label 1 {tulip, daisy} is not in the alphabet" prefs "$gspec" --trace "tulip,daisy" "$out"
+bad "give --out DIR (where to write the PDFA) or --trace T" prefs "$gspec"
+bad "--json prints the --trace verdicts" prefs "$gspec" --json "$out"
+bad "$work/foreign: output folder: it is not empty" prefs "$gspec" --out "$work/foreign"
+bad "cycle.prefs.yaml:5: " plan "$small" --pdfa "$inputs/cycle.prefs.yaml" "$out"
+bad "cycle.prefs.yaml:5: " plan "$inputs/spec-scenario.yaml" "$out"
+bad "--semantics, --complete and --alphabet apply to preference specifications" plan "$small" --semantics AE "$out"
+# The counterexample of complete: none satisfies no formula: with the completion formula it is the completion's.
+cases=$((cases + 1))
+trace=$(sed -n 's/.*(--trace "\([^"]*\)").*/\1/p' "$incomplete")
+line=$("$poplar" -q prefs "$inputs/incomplete.prefs.yaml" --complete incomparable --trace "$trace" --json 2>&1)
+[ "$line" = "{\"trace\":\"$trace\",\"formulas\":[\"completion\"],\"class\":\"completion\"}" ] ||
+    fail "the counterexample '$trace' of complete: none: $line"
+# A compiled specification plans as the hand-written PDFA; its pdfa.yaml reads back; the output is deterministic.
+run 0 "" prefs "$gspec" --out "$work/prefs"
+for f in .poplar-output pdfa.yaml pdfa.dot preferences.dot prefs.json; do
+    [ -f "$work/prefs/$f" ] || fail "prefs did not write $f"
+done
+run 0 "" prefs "$gspec" --out "$work/prefs-again"
+cmp -s "$work/prefs/pdfa.yaml" "$work/prefs-again/pdfa.yaml" || fail "prefs: pdfa.yaml differs between two runs"
+run 0 "" plan "$small" --out "$work/plan-pdfa"
+run 0 "" plan "$small" --pdfa "$gspec" --out "$work/plan-spec"
+run 0 "" plan "$small" --pdfa "$work/prefs/pdfa.yaml" --out "$work/plan-compiled"
+cases=$((cases + 1))
+python3 - "$work" <<'PY' || fail "planning with the compiled specification differs from the hand-written PDFA"
+import json, sys
+w = sys.argv[1]
+outcomes = lambda name: json.load(open("%s/%s/plan.json" % (w, name)))["policies"][0]["outcomes"]
+a = outcomes("plan-pdfa")
+for other in ("plan-spec", "plan-compiled"):
+    b = outcomes(other)
+    assert sorted(a) == sorted(b), (other, a, b)
+    for k in a:
+        assert abs(a[k] - b[k]) <= 1e-12, (other, k, a[k], b[k])
+PY
+
 # Good runs: a new folder gets the outputs and the marker; it can be reused; no temporary file stays behind.
 run 0 "" plan "$small" --out "$work/result"
 for f in .poplar-output plan.json; do [ -f "$work/result/$f" ] || fail "plan did not write $f"; done

@@ -9,7 +9,7 @@
 #include "poplar/automata/pdfa.h"
 #include "poplar/garden/garden_mdp.h"
 #include "poplar/garden/scenario.h"
-#include "poplar/io/pdfa_yaml.h"
+#include "poplar/io/preferences.h"
 #include "poplar/product/orders.h"
 #include "poplar/product/product.h"
 #include "poplar/solve/solver.h"
@@ -33,7 +33,7 @@ struct PlannedGarden {
     explicit PlannedGarden(sim::Scenario s)
         : scenario(std::move(s)),
           garden(scenario),
-          pdfa(planner::loadPdfa(scenario.preferences)),
+          pdfa(planner::loadPreferences(scenario.preferences)),
           product(planner::buildProduct(garden.mdp(), pdfa)),
           objectives(planner::makeObjectives(pdfa)),
           solver(product, objectives),

@@ -11,7 +11,7 @@
 
 #include "poplar/garden/garden_mdp.h"
 #include "poplar/garden/scenario.h"
-#include "poplar/io/pdfa_yaml.h"
+#include "poplar/io/preferences.h"
 #include "poplar/product/orders.h"
 #include "poplar/product/product.h"
 #include "poplar/solve/pareto.h"
@@ -44,7 +44,7 @@ struct Garden {
     explicit Garden(const std::string& file)
         : scenario(poplar::sim::loadScenario(kSource + "/scenarios/" + file)),
           garden(scenario),
-          pdfa(poplar::planner::loadPdfa(scenario.preferences)),
+          pdfa(poplar::planner::loadPreferences(scenario.preferences)),
           product(poplar::planner::buildProduct(garden.mdp(), pdfa)),
           objectives(poplar::planner::makeObjectives(pdfa)) {}
     const LabeledMdp& mdp() const { return garden.mdp(); }
@@ -162,6 +162,26 @@ TEST_CASE("equal weights, deterministic bee: Section V's class probabilities", "
     // The reported outcomes are those of the returned policy.
     const auto eval = poplar::planner::evaluatePolicy(det.product, det.objectives, res.policy);
     for (std::size_t c = 0; c < 4; ++c) CHECK(eval.outcomes[c] == Approx(res.outcomes[c]).margin(1e-12));
+}
+
+// Issue 14 item 9: the same preferences as LTLf formulas (scenarios/garden-ltlf.yaml, whose preferences are
+// scenarios/garden.prefs.yaml) give the paper's product sizes and, class by class (matched by name), the
+// equal-weight outcomes of the hand-written automaton, solved here alongside.
+TEST_CASE("the garden with its preferences as formulas: the same product and equal-weight outcomes", "[paper]") {
+    const Garden handWritten("garden.yaml");
+    const Garden formulas("garden-ltlf.yaml");
+    CHECK(formulas.product.model.numStates() == 36649);
+    CHECK(formulas.product.model.numTransitions() == 946467);
+    const auto expected = WeightedSolver(handWritten.product, handWritten.objectives).solve(kEqual).outcomes;
+    const auto got = WeightedSolver(formulas.product, formulas.objectives).solve(kEqual).outcomes;
+    const auto& names = handWritten.pdfa.classNames();
+    REQUIRE(formulas.pdfa.numClasses() == names.size());
+    for (std::uint32_t c = 0; c < formulas.pdfa.numClasses(); ++c) {
+        const auto k = std::find(names.begin(), names.end(), formulas.pdfa.classNames()[c]) - names.begin();
+        INFO("class " << formulas.pdfa.classNames()[c]);
+        REQUIRE(k < static_cast<std::ptrdiff_t>(names.size()));
+        CHECK(got[c] == Approx(expected[k]).margin(1e-12));
+    }
 }
 
 // A known mismatch, kept exact rather than loosened: our stochastic equal-weight policy gives [0.0050, 0.8225,

@@ -35,6 +35,18 @@ TEST_CASE("labels and traces as text") {
     CHECK(formatLabel(5, props) == "{tulip, orchid}");
     const std::vector<Symbol> trace = {1, 0, 6};
     CHECK(formatTrace(trace, props) == "tulip;;daisy,orchid");
+    CHECK(parseTrace("tulip;;daisy,orchid", props, {}) == trace);
+    CHECK(parseTrace(" tulip ; ; orchid , daisy", props, {}) == trace);
+    CHECK(parseTrace("", props, {}) == std::vector<Symbol>{0});  // one step, nothing holds
+    CHECK(parseTrace(";", props, {}) == std::vector<Symbol>{0, 0});
+    CHECK(splitTrace(";tulip;daisy,orchid", {}) ==
+          std::vector<std::vector<std::string>>{{}, {"tulip"}, {"daisy", "orchid"}});
+    const SourceLocation where{"--trace", 0, ""};
+    CHECK_THROWS_WITH(parseTrace("tulip;rose", props, where),
+                      "--trace: label 2: unknown proposition 'rose' (the propositions are tulip, daisy, orchid)");
+    CHECK_THROWS_WITH(parseTrace("daisy,daisy", props, where), "--trace: label 1: proposition 'daisy' is named twice");
+    CHECK_THROWS_WITH(parseTrace(";tulip,", props, where),
+                      "--trace: label 2 'tulip,': an empty proposition name next to ','");
 }
 
 TEST_CASE("semantics and completeness names") {

@@ -14,7 +14,7 @@
 #include "layered_model.h"
 #include "poplar/garden/garden_mdp.h"
 #include "poplar/garden/scenario.h"
-#include "poplar/io/pdfa_yaml.h"
+#include "poplar/io/preferences.h"
 #include "poplar/product/orders.h"
 #include "poplar/product/product.h"
 #include "poplar/solve/pareto.h"
@@ -45,7 +45,7 @@ struct Problem {
         }
         const sim::Scenario scenario = sim::loadScenario(scenarioPath(m));
         garden = std::make_unique<sim::GardenMdp>(scenario);
-        pdfa = std::make_unique<planner::Pdfa>(planner::loadPdfa(scenario.preferences));
+        pdfa = std::make_unique<planner::Pdfa>(planner::loadPreferences(scenario.preferences));
     }
     const planner::LabeledMdp& mdp() const { return garden ? garden->mdp() : *layered; }
 };

@@ -10,7 +10,7 @@
 #include "poplar/garden/garden_mdp.h"
 #include "poplar/garden/physics_executor.h"
 #include "poplar/garden/scenario.h"
-#include "poplar/io/pdfa_yaml.h"
+#include "poplar/io/preferences.h"
 #include "poplar/product/orders.h"
 #include "poplar/product/product.h"
 #include "poplar/rollout/model_sampler.h"
@@ -35,7 +35,7 @@ struct Planned {
     explicit Planned(const std::string& file)
         : scenario(sim::loadScenario(std::string(POPLAR_SOURCE_DIR) + "/scenarios/" + file)),
           garden(scenario),
-          pdfa(planner::loadPdfa(scenario.preferences)),
+          pdfa(planner::loadPreferences(scenario.preferences)),
           product(planner::buildProduct(garden.mdp(), pdfa)),
           objectives(planner::makeObjectives(pdfa)),
           policy(planner::WeightedSolver(product, objectives)

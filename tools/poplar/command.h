@@ -23,5 +23,6 @@ void registerValidate(CLI::App& app, const GlobalOptions& global);
 void registerRender(CLI::App& app, const GlobalOptions& global);
 void registerRegress(CLI::App& app, const GlobalOptions& global);
 void registerCompare(CLI::App& app, const GlobalOptions& global);
+void registerPrefs(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace poplar::cli

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
     cli::registerRender(app, global);
     cli::registerRegress(app, global);
     cli::registerCompare(app, global);
+    cli::registerPrefs(app, global);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {  // the same on every rank: rank 0 prints it

@@ -5,7 +5,7 @@
 
 #include "poplar/base/errors.h"
 #include "poplar/base/memory_budget.h"
-#include "poplar/io/pdfa_yaml.h"
+#include "poplar/io/preferences.h"
 #include "poplar/io/prism_io.h"
 
 namespace poplar::cli {
@@ -15,11 +15,14 @@ void addModelOptions(CLI::App& cmd, ModelOptions& options) {
     cmd.add_option("--tra", options.tra, "PRISM explicit transitions (.tra) of a terminating labeled MDP");
     cmd.add_option("--lab", options.lab, "PRISM explicit labels (.lab), with --tra");
     cmd.add_option("--sta", options.sta, "PRISM explicit state names (.sta), optional with --tra");
-    cmd.add_option("--pdfa", options.pdfa, "Preference DFA (YAML); with --tra, or to override a scenario's");
+    cmd.add_option("--pdfa", options.pdfa,
+                   "Preferences: a PDFA (YAML) or a specification (.prefs.yaml, .prefltlf); with --tra, or to "
+                   "override a scenario's");
     cmd.add_option("--max-memory", options.maxMemoryMiB,
                    "Refuse an MDP or product index estimated above this many MiB (default: the machine's memory, "
                    "or ulimit -v when smaller)")
         ->check(CLI::PositiveNumber);
+    addPrefOptions(cmd, options.prefs);
 }
 
 std::string LoadedModel::name() const {
@@ -52,7 +55,7 @@ LoadedModel loadModel(const ModelOptions& o, const EarlyCheck& check) {
     if (pdfaPath.empty())
         throw base::InputError(base::SourceLocation{o.scenario, 0, "preferences"},
                                "the scenario names no preference automaton; add the key or give --pdfa");
-    m.pdfa = std::make_unique<planner::Pdfa>(planner::loadPdfa(pdfaPath));
+    m.pdfa = std::make_unique<planner::Pdfa>(planner::loadPreferences(pdfaPath, parsePrefOptions(o.prefs)));
     if (check) check(m);
     m.memoryBudget = base::memoryBudget(o.maxMemoryMiB);
     m.traFile = o.tra;

@@ -1,5 +1,6 @@
 #pragma once
-// Where a command's model comes from: a garden scenario, or PRISM explicit files plus a PDFA.
+// Where a command's model comes from: a garden scenario, or PRISM explicit files plus a PDFA (or a preference
+// specification compiled to one).
 
 #include <CLI/CLI.hpp>
 #include <functional>
@@ -15,6 +16,7 @@
 #include "poplar/model/labeled_mdp.h"
 #include "poplar/product/product.h"
 #include "poplar/rollout/engine_factory.h"
+#include "pref_options.h"
 
 namespace poplar::cli {
 
@@ -22,9 +24,11 @@ struct ModelOptions {
     std::string scenario;
     std::string tra, lab, sta, pdfa;
     std::uint64_t maxMemoryMiB = 0;  ///< --max-memory; 0: base::defaultMemoryBudget()
+    PrefOptionTexts prefs;           ///< for a preference specification as --pdfa or as the scenario's preferences
 };
 
-/// Adds the positional SCENARIO, --tra/--lab/--sta/--pdfa and --max-memory to a subcommand.
+/// Adds the positional SCENARIO, --tra/--lab/--sta/--pdfa, --max-memory and the preference specification options to
+/// a subcommand.
 void addModelOptions(CLI::App& cmd, ModelOptions& options);
 
 /// A loaded model: the labeled MDP, its PDFA, and for scenarios the scenario and its garden MDP.

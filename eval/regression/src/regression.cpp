@@ -11,7 +11,7 @@
 #include "poplar/base/errors.h"
 #include "poplar/base/text_file.h"
 #include "poplar/base/yaml_reader.h"
-#include "poplar/io/pdfa_yaml.h"
+#include "poplar/io/preferences.h"
 #include "poplar/model/mdp_rows.h"
 #include "poplar/product/orders.h"
 #include "poplar/product/product_space.h"
@@ -116,7 +116,7 @@ RegressionCase loadRegressionCase(const std::string& file, const sim::WorldForma
     if (world->preferences().empty())
         throw base::InputError(base::SourceLocation{file, 0, "preferences"},
                                "missing: a regression run needs the preferences");
-    planner::Pdfa pdfa = planner::loadPdfa(world->preferences());
+    planner::Pdfa pdfa = planner::loadPreferences(world->preferences());
     const planner::StochasticOrder entries = order.value_or(world->order().value_or(planner::StochasticOrder::weak));
     std::optional<Expectations> parsed = parseExpectations(text, file, pdfa, entries);
     const bool hasSection = parsed.has_value();

@@ -94,4 +94,53 @@ std::string formatTrace(std::span<const Symbol> trace, const std::vector<std::st
     return out;
 }
 
+std::vector<std::vector<std::string>> splitTrace(std::string_view text, const base::SourceLocation& where) {
+    auto trimmed = [](std::string_view s) {
+        const auto first = s.find_first_not_of(" \t");
+        return first == std::string_view::npos ? std::string_view{}
+                                               : s.substr(first, s.find_last_not_of(" \t") - first + 1);
+    };
+    std::vector<std::vector<std::string>> labels;
+    for (std::size_t start = 0;;) {
+        const std::size_t end = std::min(text.find(';', start), text.size());
+        const std::string_view label = trimmed(text.substr(start, end - start));
+        auto& names = labels.emplace_back();
+        for (std::size_t from = 0; !label.empty();) {
+            const std::size_t comma = std::min(label.find(',', from), label.size());
+            const std::string_view name = trimmed(label.substr(from, comma - from));
+            if (name.empty())
+                throw base::InputError(where, "label " + std::to_string(labels.size()) + " '" + std::string(label) +
+                                                  "': an empty proposition name next to ','");
+            names.emplace_back(name);
+            if (comma == label.size()) break;
+            from = comma + 1;
+        }
+        if (end == text.size()) return labels;
+        start = end + 1;
+    }
+}
+
+std::vector<Symbol> parseTrace(std::string_view text, const std::vector<std::string>& propositions,
+                               const base::SourceLocation& where) {
+    std::vector<Symbol> trace;
+    for (const auto& names : splitTrace(text, where)) {
+        Symbol label = 0;
+        for (const std::string& name : names) {
+            const auto it = std::find(propositions.begin(), propositions.end(), name);
+            const std::string at = "label " + std::to_string(trace.size() + 1) + ": ";
+            if (it == propositions.end()) {
+                std::string known;
+                for (const std::string& p : propositions) known += (known.empty() ? "" : ", ") + p;
+                throw base::InputError(where,
+                                       at + "unknown proposition '" + name + "' (the propositions are " + known + ")");
+            }
+            const Symbol bit = Symbol{1} << (it - propositions.begin());
+            if (label & bit) throw base::InputError(where, at + "proposition '" + name + "' is named twice");
+            label |= bit;
+        }
+        trace.push_back(label);
+    }
+    return trace;
+}
+
 }  // namespace poplar::planner

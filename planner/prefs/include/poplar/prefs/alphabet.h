@@ -59,4 +59,14 @@ std::string formatLabel(Symbol label, const std::vector<std::string>& propositio
 /// separated by ',' (the empty label is empty text), e.g. "tulip;;daisy,orchid".
 std::string formatTrace(std::span<const Symbol> trace, const std::vector<std::string>& propositions);
 
+/// The labels of a trace in formatTrace's syntax, each as its proposition names (spaces around a name ignored):
+/// "tulip;;daisy,orchid" gives [[tulip], [], [daisy, orchid]]. An empty name next to a ',' is an InputError at
+/// `where`.
+std::vector<std::vector<std::string>> splitTrace(std::string_view text, const base::SourceLocation& where);
+
+/// formatTrace's inverse: a proposition that is not one of `propositions`, or one named twice in a label, is an
+/// InputError at `where` naming it and its label's position.
+std::vector<Symbol> parseTrace(std::string_view text, const std::vector<std::string>& propositions,
+                               const base::SourceLocation& where);
+
 }  // namespace poplar::planner
