@@ -58,7 +58,7 @@ fuzz() {
         -dict="tests/fuzz/dict/$target.dict" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
         -artifact_prefix="build-fuzz/artifacts/$target/" -print_final_stats=1 >"build-fuzz/fuzz-$target.log" 2>&1
 }
-targets=(scenario pdfa guard prism policy policy_csv)
+targets=(scenario pdfa guard prism policy policy_csv prefs_yaml prefltlf)
 pids=()
 for target in "${targets[@]}"; do
     fuzz "$target" &

@@ -19,5 +19,5 @@ target_compile_definitions(bench_rollouts PRIVATE POPLAR_SOURCE_DIR="${PROJECT_S
 
 # PrefLTLf -> PDFA compile times (docs/benchmarks.md, "Preferences").
 add_executable(bench_prefs bench_prefs.cpp)
-target_link_libraries(bench_prefs PRIVATE poplar::prefs benchmark::benchmark)
+target_link_libraries(bench_prefs PRIVATE poplar::prefs poplar::io benchmark::benchmark)
 target_compile_definitions(bench_prefs PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,8 +2,9 @@
 // specifications at the size where the authors' tool mostly fails: 15 formulas over 3 propositions (random trees
 // of 5 nodes, distinct languages) with a random partial order (each pair i < j ordered i >= j with probability
 // 0.5, then closed transitively, every closed pair stated, as the authors' benchmark suite does), one benchmark
-// per seed. Counters: sizes, the share of each compile step, and peak_MB, the process's peak resident set so far
-// (getrusage; run one benchmark per process, with --benchmark_filter, to attribute it).
+// per seed. Counters: sizes (the full Cartesian product of the formula DFAs and its reachable part), the share of each
+// compile step, and peak_MB, the process's peak resident set so far (getrusage; run one benchmark per process, with
+// --benchmark_filter, to attribute it).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "poplar/base/random.h"
+#include "poplar/io/preferences.h"
 #include "poplar/prefs/ltlf_parser.h"
 #include "poplar/prefs/prefs_compiler.h"
 #include "poplar/prefs/progression.h"
@@ -77,6 +79,9 @@ PrefSpec randomSpec(std::uint64_t seed) {
 /// Sizes of the last compile; the steps' shares of the time summed over all iterations.
 void compileCounters(benchmark::State& state, const planner::CompiledPrefs& c, const planner::PrefsTimings& sum) {
     const double total = sum.formulas + sum.product + sum.classes + sum.minimise;
+    double cartesian = 1;  // the full product of the formula DFAs, which the authors' tool enumerates
+    for (const auto& f : c.formulas) cartesian *= f.dfa.numStates();
+    state.counters["cartesian_states"] = cartesian;
     state.counters["product_states"] = static_cast<double>(c.productStates);
     state.counters["pdfa_states"] = c.pdfa.numStates();
     state.counters["classes"] = c.pdfa.numClasses();
@@ -106,6 +111,12 @@ void compileLoop(benchmark::State& state, const PrefSpec& spec) {
         }
     }
 }
+
+/// The garden's four goals (scenarios/garden.prefs.yaml), read once.
+void compileGarden(benchmark::State& state) {
+    compileLoop(state, planner::loadPrefSpec(std::string(POPLAR_SOURCE_DIR) + "/scenarios/garden.prefs.yaml"));
+}
+BENCHMARK(compileGarden)->Unit(benchmark::kMillisecond);
 
 void compileRandom(benchmark::State& state) {
     compileLoop(state, randomSpec(static_cast<std::uint64_t>(state.range(0))));
