@@ -40,10 +40,10 @@ TEST_CASE("completion: minimal puts !(f0 | f1) below every formula, incomparable
     SECTION("incomparable") {
         spec.complete = Completeness::kIncomparable;
         const auto c = compilePrefs(spec);
-        // Classes best first, ties in order of first state: completion (the initial state's) and fa have nothing
-        // above them, fb has fa.
-        CHECK(c.pdfa.classNames() == std::vector<std::string>{"completion", "fa", "fb"});
-        CHECK(c.pdfa.spec().better == std::vector<std::pair<std::uint32_t, std::uint32_t>>{{1, 2}});
+        // Classes best first, ties in the formulas' order: fa and the completion (formula 3) have nothing above
+        // them, fb has fa.
+        CHECK(c.pdfa.classNames() == std::vector<std::string>{"fa", "completion", "fb"});
+        CHECK(c.pdfa.spec().better == std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 2}});
     }
     SECTION("none") {
         spec.complete = Completeness::kNone;

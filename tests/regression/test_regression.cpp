@@ -307,18 +307,19 @@ TEST_CASE("Regression: the shipped expectations agree with an independent expect
         }
     }
     // garden 4 (one strong, one weak-star), garden-stochastic, -windy, -mismatch 1 each, garden-tiny 1,
-    // garden-large 3, garden-bird-flower 2, garden-two-birds 2, garden-hedge 2.
-    CHECK(checked == 17);
+    // garden-large 3, garden-bird-flower 2, garden-two-birds 2, garden-hedge 2, garden-ltlf 1.
+    CHECK(checked == 18);
 }
 
-TEST_CASE("Regression: the folder scenarios/ holds the required scenarios and skips the PDFA", "[regression]") {
+TEST_CASE("Regression: the folder scenarios/ holds the required scenarios and skips the PDFA and the preferences",
+          "[regression]") {
     std::vector<std::string> names;
     for (const std::string& file : regressionFiles({repositoryPath("scenarios")}, kGardenFormat))
         names.push_back(fs::path(file).filename().string());
     CHECK(names == std::vector<std::string>{"garden-16.yaml", "garden-bird-flower.yaml", "garden-hedge.yaml",
-                                            "garden-large.yaml", "garden-mismatch.yaml", "garden-stochastic.yaml",
-                                            "garden-tiny.yaml", "garden-two-birds.yaml", "garden-windy.yaml",
-                                            "garden.yaml"});
+                                            "garden-large.yaml", "garden-ltlf.yaml", "garden-mismatch.yaml",
+                                            "garden-stochastic.yaml", "garden-tiny.yaml", "garden-two-birds.yaml",
+                                            "garden-windy.yaml", "garden.yaml"});
     // The windy garden is expected to fail validation in the physics garden (and to pass on the model engine).
     const RegressionCase windy = loadRegressionCase(repositoryPath("scenarios/garden-windy.yaml"), kGardenFormat);
     bool physicsFails = false;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <numeric>
+#include <tuple>
 
 #include "poplar/prefs/dfa_product.h"
 #include "poplar/prefs/limits.h"
@@ -74,8 +75,21 @@ std::string completionName(const std::vector<CompiledFormula>& formulas) {
 
 std::string lineSuffix(int line) { return line > 0 ? " (line " + std::to_string(line) + ")" : ""; }
 
+/// A class's first outcome as its formulas' indices, the smallest in lexicographic order: ties of rank follow the
+/// specification's formula order (the garden's p2 before p3).
+std::vector<std::uint32_t> firstOutcome(const std::vector<std::uint64_t>& outcomes) {
+    std::vector<std::uint32_t> best;
+    for (std::size_t k = 0; k < outcomes.size(); ++k) {
+        std::vector<std::uint32_t> formulas;
+        for (std::uint32_t f = 0; f < 64; ++f)
+            if ((outcomes[k] >> f) & 1u) formulas.push_back(f);
+        if (k == 0 || formulas < best) best = std::move(formulas);
+    }
+    return best;
+}
+
 /// The classes ordered best first: by the length of the longest chain of better classes above them, then by
-/// their first state in the minimised DFA. Returns new index per class.
+/// their first outcome (firstOutcome), then by their first state in the minimised DFA. Returns new index per class.
 std::vector<std::uint32_t> rankClasses(const OutcomeClasses& classes, const GoalOrder& order, Semantics semantics,
                                        const Dfa& dfa) {
     const std::uint32_t m = classes.numClasses();
@@ -88,10 +102,13 @@ std::vector<std::uint32_t> rankClasses(const OutcomeClasses& classes, const Goal
         return depth[c] = d;
     };
     for (std::uint32_t q = dfa.numStates(); q-- > 0;) first[dfa.output[q]] = q;
+    std::vector<std::vector<std::uint32_t>> outcome;
+    for (std::uint32_t c = 0; c < m; ++c) depthOf(c);
+    for (std::uint32_t c = 0; c < m; ++c) outcome.push_back(firstOutcome(classes.outcomes[c]));
     std::vector<std::uint32_t> byRank(m);
     std::iota(byRank.begin(), byRank.end(), 0);
     std::sort(byRank.begin(), byRank.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return std::pair(depthOf(a), first[a]) < std::pair(depthOf(b), first[b]);
+        return std::tie(depth[a], outcome[a], first[a]) < std::tie(depth[b], outcome[b], first[b]);
     });
     std::vector<std::uint32_t> newIndex(m);
     for (std::uint32_t r = 0; r < m; ++r) newIndex[byRank[r]] = r;
