@@ -70,6 +70,8 @@ unknown=$(variant unknown 's/^  height: 4/  height: 4\n  depth: 2/')
 escape=$(variant escape 's/^name: garden/name: ..\/escaped/')
 nopref=$(variant nopref '/^preferences:/d')
 small=$(variant small 's/battery: 12/battery: 3/')  # a small MDP for the cases that get as far as building it
+# A charger and no failures: the bee can charge forever (Assumption 1).
+forever=$(variant forever 's/battery: 12/battery: 3/; s/^  flowers: \(.*\)$/  flowers: \1\n  chargers: [[0, 1]]/')
 python3 - "$inputs" <<'PY'
 import sys
 d = sys.argv[1]
@@ -167,6 +169,9 @@ bad "many.lab:1: more than 66 labels declared" plan --tra "$prism/small.tra" --l
 bad "missing.tra: cannot open the file" plan --tra "$inputs/missing.tra" --lab "$prism/small.lab" --pdfa "$example" "$out"
 # Limits.
 bad "the product exceeds --max-states = 100 states" plan "$small" --max-states 100 "$out"
+bad "Assumption 1 violated: some policy never reaches a goal state" plan "$forever" "$out"
+bad "give bee.failure a positive probability (the chance that a step ends the run, e.g. 0.01) in $forever" plan "$forever" "$out"
+bad "an end component that avoids the goal states holds the product states (bee(" simulate "$forever" "$out"
 bad "the product exceeds --max-states = 100 states" export "$small" --max-states 100 "$out"
 # simulate, validate, render, regress: ranges, choices, policy selection, conflicting options.
 bad "--rollouts: Value 0 not in range" simulate "$small" --rollouts 0 "$out"

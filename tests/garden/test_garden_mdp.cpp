@@ -155,22 +155,31 @@ struct BruteForce {
         labels[s] = (!raining && !birdOnBee && flower >= 0) ? Label{1} << flower : 0;
 
         actions["stop"] = {{kBfTerminal, 1.0}};
-        if (battery == 0) return;
-        std::map<std::string, std::pair<int, int>> moves{{"T", {0, 0}}};
-        if (!birdOnBee) {
-            moves["N"] = {0, 1};
-            moves["S"] = {0, -1};
-            moves["E"] = {1, 0};
-            moves["W"] = {-1, 0};
+        // Every other action: a bee move (dx, dy), or a charge (the bee stays, the battery is full again).
+        struct Step {
+            int dx = 0, dy = 0;
+            bool charge = false;
+        };
+        std::map<std::string, Step> steps;
+        if (battery > 0) steps["T"] = {};
+        if (battery > 0 && !birdOnBee) {
+            steps["N"] = {0, 1};
+            steps["S"] = {0, -1};
+            steps["E"] = {1, 0};
+            steps["W"] = {-1, 0};
         }
-        for (const auto& [name, d] : moves) {
+        const bool onCharger = std::find(sc.chargers.begin(), sc.chargers.end(), Cell{bx, by}) != sc.chargers.end();
+        if (onCharger && (battery == 0 || battery < sc.battery)) steps["C"] = {0, 0, true};
+        for (const auto& [name, step] : steps) {
             BfDist dist;
-            for (const auto& [to, pb] : beeMoves(bx, by, d.first, d.second))
+            const int next = step.charge ? sc.battery : battery - 1;
+            for (const auto& [to, pb] : beeMoves(bx, by, step.dx, step.dy))
                 for (const auto& [flock, pf] : allBirdMoves(birds))
                     for (const auto& [r, c, pw] : weatherMoves(raining, count)) {
-                        const double p = pb * pf * pw;
-                        if (p > 0) dist[{to, flock, r, c, battery - 1}] += p;
+                        const double p = pb * pf * pw * (1 - sc.failure);  // the step does not fail
+                        if (p > 0) dist[{to, flock, r, c, next}] += p;
                     }
+            if (sc.failure > 0) dist[kBfTerminal] += sc.failure;  // it fails: the run ends
             actions[name] = dist;
         }
         for (const auto& [name, dist] : std::map<std::string, BfDist>(actions))
@@ -381,6 +390,35 @@ TEST_CASE("hand-checked garden transitions", "[garden]") {
         CHECK_FALSE(g.find(GardenState{{1, 0}, {{2, 1}}, {false, 1}, 3}).has_value());
         CHECK_FALSE(g.find(GardenState{{1, 0}, {{1, 1}, {2, 1}}, {false, 1}, 3}).has_value());
     }
+    SECTION("chargers: C refills the battery where the bee stays, before stop; every step may fail") {
+        const GardenMdp g(scenario("tests/data/scenarios/small-charger.yaml"));
+        const auto& names = g.mdp().model().actionNames();
+        CHECK(names == std::vector<std::string>{"N", "S", "E", "W", "T", "stop", "C"});
+        // The start (0, 0) is a charger, but the battery is full: no C.
+        CHECK(actionsOf(g, 0) == std::vector<std::string>{"N", "S", "E", "W", "T", "stop"});
+        // T: the bee stays, the bird at (2, 1) stays or goes to (2, 0), 1/2 each; D0 -> R0 with 0.4; all times
+        // 0.9, and the step fails (s_bot) with 0.1.
+        const auto t = row(g, 0, "T");
+        CHECK(t.size() == 2 * 2 + 1);
+        CHECK(t.at(g.mdp().terminal()) == Approx(0.1));
+        CHECK(t.at(idOf(g, gs({0, 0}, {2, 0}, true, 0, 2))) == Approx(0.9 * 0.5 * 0.4));
+        // Below full on a charger: C comes before stop and refills the battery to 3.
+        const StateId low = idOf(g, gs({0, 0}, {2, 1}, false, 0, 2));
+        CHECK(actionsOf(g, low) == std::vector<std::string>{"N", "S", "E", "W", "T", "C", "stop"});
+        const auto c = row(g, low, "C");
+        CHECK(c.size() == 5);
+        CHECK(c.at(g.mdp().terminal()) == Approx(0.1));
+        for (const auto& [id, p] : c)
+            if (id != g.mdp().terminal()) CHECK((g.state(id).bee == Cell{0, 0} && g.state(id).battery == 3));
+        // Hiding on a charger: T, C, stop. An empty battery on a charger: C and stop; elsewhere only stop.
+        const StateId hidden = idOf(g, gs({2, 1}, {2, 1}, false, 0, 1));
+        CHECK(actionsOf(g, hidden) == std::vector<std::string>{"T", "C", "stop"});
+        const StateId empty = idOf(g, gs({2, 1}, {2, 0}, false, 0, 0));
+        CHECK(actionsOf(g, empty) == std::vector<std::string>{"C", "stop"});
+        CHECK(actionsOf(g, idOf(g, gs({1, 0}, {2, 0}, false, 0, 0))) == std::vector<std::string>{"stop"});
+        // Without chargers the actions stay the paper's six.
+        CHECK(GardenMdp(scenario("scenarios/garden.yaml")).mdp().model().actionNames().size() == 6);
+    }
     SECTION("obstacles: a move into one leaves the bee where it is, like a move off the grid") {
         const GardenMdp g(scenario("tests/data/scenarios/small-obstacles.yaml"));
         // Bee at (0, 0) moving N: (0, 1) with 0.6; E (perpendicular) to (1, 0) with 0.4 / 3; W off the grid and
@@ -436,6 +474,21 @@ TEST_CASE("garden MDP equals a brute-force enumeration of the spec", "[garden]")
         sc.intended = 1;
         crossCheck(sc);
         sc.birds.clear();
+        crossCheck(sc);
+    }
+    SECTION("3 x 2 garden with chargers, failures and an obstacle") {
+        crossCheck(scenario("tests/data/scenarios/small-charger.yaml"));
+    }
+    SECTION("3 x 2 garden with chargers: no failures, every step fails, a deterministic bee, an empty battery") {
+        Scenario sc = scenario("tests/data/scenarios/small-charger.yaml");
+        sc.failure = 0;
+        crossCheck(sc);
+        sc.failure = 1;
+        crossCheck(sc);
+        sc.failure = 0.25;
+        sc.intended = 1;
+        crossCheck(sc);
+        sc.battery = 0;  // C restores the battery to 0: a state whose only actions are C and stop
         crossCheck(sc);
     }
     SECTION("3 x 3 garden with obstacles") { crossCheck(scenario("tests/data/scenarios/small-obstacles.yaml")); }

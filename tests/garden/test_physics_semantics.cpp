@@ -64,9 +64,11 @@ Observations observe(const PlannedGarden& g, const poplar::sim::Scenario& simula
     Observations out;
     for (const poplar::sim::Trajectory& t : summary.trajectories) {
         const std::vector<poplar::sim::GardenState>& states = poplar::sim::gardenTrace(t)->states;
-        for (std::size_t k = 0; k + 1 < states.size(); ++k) {  // decisions followed by an observed state
+        // Every decision; the last one of a run that ends in the model (stop, or a step that failed) goes to s_bot.
+        for (std::size_t k = 0; k < t.actions.size(); ++k) {
             const StateId s = *g.garden.find(states[k]);
-            const auto next = g.garden.find(states[k + 1]);
+            const std::optional<StateId> next =
+                k + 1 < states.size() ? g.garden.find(states[k + 1]) : g.garden.mdp().terminal();
             ++out.transitions;
             if (!next || probability(m, s, t.actions[k], *next) <= 0) {
                 ++out.impossible;
@@ -144,9 +146,10 @@ TEST_CASE("Physics transitions are the garden MDP's, with its probabilities", "[
     }
 }
 
-TEST_CASE("Physics transitions with a hedge of Box2D boxes and with two birds are the garden MDP's",
+TEST_CASE("Physics transitions with a hedge of Box2D boxes, two birds and a charger are the garden MDP's",
           "[physics-semantics]") {
-    for (const char* file : {"scenarios/garden-hedge.yaml", "scenarios/garden-two-birds.yaml"}) {
+    for (const char* file :
+         {"scenarios/garden-hedge.yaml", "scenarios/garden-two-birds.yaml", "scenarios/garden-charger.yaml"}) {
         INFO(file);
         const PlannedGarden g(poplar::test::repositoryScenario(file));
         const Observations obs = observe(g, g.scenario, 3000);

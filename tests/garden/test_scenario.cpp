@@ -216,7 +216,8 @@ TEST_CASE("scenario errors name the file, the line and the key", "[scenario]") {
     CHECK_THAT(errorOf(withLine(0, "colour: red")),
                Catch::StartsWith("dir/bad.yaml:11: colour: unknown key (expected one of: name, garden, bee"));
     CHECK_THAT(errorOf(withLine(8, "bee: {start: [0, 0], battery: 12, speed: 2}")),
-               Catch::StartsWith("dir/bad.yaml:8: bee.speed: unknown key (expected one of: start, battery, intended)"));
+               Catch::StartsWith(
+                   "dir/bad.yaml:8: bee.speed: unknown key (expected one of: start, battery, intended, failure)"));
     CHECK_THAT(errorOf(withLine(0, "sim: {wind: {force: 1}}")),
                Catch::StartsWith("dir/bad.yaml:11: sim.wind.force: unknown key"));
     CHECK(errorOf(withLine(8, "bee: {start: [0, 0], battery: twelve}")) ==
@@ -234,7 +235,7 @@ TEST_CASE("scenario errors name the file, the line and the key", "[scenario]") {
     CHECK(errorOf(withLine(8, "bee: {start: [0, 0], battery: 12")).rfind("dir/bad.yaml:9: YAML syntax error", 0) == 0);
     CHECK(errorOf(withLine(8, "bee: {start: [0, 0]}")) == "dir/bad.yaml:8: bee.battery: missing required key");
     CHECK(errorOf(withLine(3, "  wide: 5")) ==
-          "dir/bad.yaml:3: garden.wide: unknown key (expected one of: width, height, flowers, obstacles)");
+          "dir/bad.yaml:3: garden.wide: unknown key (expected one of: width, height, flowers, obstacles, chargers)");
 }
 
 TEST_CASE("scenario values are range-checked", "[scenario]") {

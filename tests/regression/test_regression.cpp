@@ -282,9 +282,11 @@ TEST_CASE("Regression: the shipped expectations agree with an independent expect
         const RegressionCase c = loadRegressionCase(file, kGardenFormat);
         REQUIRE(c.hasSection);
         REQUIRE(c.pdfa.classNames() == std::vector<std::string>{"p1", "p2", "p3", "p4"});
-        // The expectimax is exhaustive: the scale garden (garden-16, 1.6 M product states) is left to the stored
-        // product, against which the implicit one is checked (tests/solve, tests/product).
-        if (scenarioOf(c).width * scenarioOf(c).height > 100) continue;
+        // The expectimax is exhaustive and acyclic: the scale garden (garden-16, 1.6 M product states) is left to
+        // the stored product, against which the implicit one is checked (tests/solve, tests/product); a charger
+        // makes the garden cyclic: tests/garden/test_garden_cyclic.cpp checks those against a linear solve and
+        // value iteration.
+        if (scenarioOf(c).width * scenarioOf(c).height > 100 || !scenarioOf(c).chargers.empty()) continue;
         for (const PolicyExpectation& p : c.expectations.policies) {
             const std::vector<double> w = p.normalisedWeights();
             if (std::any_of(w.begin(), w.end(), [](double x) { return x == 0; })) continue;  // tie pass: not here
@@ -316,16 +318,19 @@ TEST_CASE("Regression: the folder scenarios/ holds the required scenarios and sk
     std::vector<std::string> names;
     for (const std::string& file : regressionFiles({repositoryPath("scenarios")}, kGardenFormat))
         names.push_back(fs::path(file).filename().string());
-    CHECK(names == std::vector<std::string>{"garden-16.yaml", "garden-bird-flower.yaml", "garden-hedge.yaml",
-                                            "garden-large.yaml", "garden-ltlf.yaml", "garden-mismatch.yaml",
-                                            "garden-stochastic.yaml", "garden-tiny.yaml", "garden-two-birds.yaml",
-                                            "garden-windy.yaml", "garden.yaml"});
-    // The windy garden is expected to fail validation in the physics garden (and to pass on the model engine).
-    const RegressionCase windy = loadRegressionCase(repositoryPath("scenarios/garden-windy.yaml"), kGardenFormat);
-    bool physicsFails = false;
-    for (const ValidationExpectation& v : windy.expectations.validations)
-        physicsFails |= v.engine == "physics" && v.verdict == Verdict::Fail;
-    CHECK(physicsFails);
+    CHECK(names == std::vector<std::string>{"garden-16.yaml", "garden-bird-flower.yaml", "garden-charger-windy.yaml",
+                                            "garden-charger.yaml", "garden-hedge.yaml", "garden-large.yaml",
+                                            "garden-ltlf.yaml", "garden-mismatch.yaml", "garden-stochastic.yaml",
+                                            "garden-tiny.yaml", "garden-two-birds.yaml", "garden-windy.yaml",
+                                            "garden-world.yaml", "garden.yaml"});
+    // The windy gardens are expected to fail validation in the physics garden (and to pass on the model engine).
+    for (const char* file : {"scenarios/garden-windy.yaml", "scenarios/garden-charger-windy.yaml"}) {
+        const RegressionCase windy = loadRegressionCase(repositoryPath(file), kGardenFormat);
+        bool physicsFails = false;
+        for (const ValidationExpectation& v : windy.expectations.validations)
+            physicsFails |= v.engine == "physics" && v.verdict == Verdict::Fail;
+        CHECK(physicsFails);
+    }
 
     CHECK_THROWS_WITH(regressionFiles({"/no/such/folder"}, kGardenFormat),
                       Catch::Contains("/no/such/folder: no such file or folder"));

@@ -167,6 +167,47 @@ TEST_CASE("every bird is drawn in its cell, and the hiding marker sits on the on
     CHECK(hiding({3, 1}) == 0);
 }
 
+TEST_CASE("chargers are drawn as pads, a charging bee glows and a failed step crosses the bee out", "[render][frame]") {
+    sim::Scenario scenario = gardenScenario();
+    scenario.chargers = {{0, 1}};
+    const render::FrameRenderer renderer(scenario, gardenOptions());
+    const render::Style& style = renderer.options().style;
+    const auto yellow = [&](const Image& frame, sim::Cell c) {  // mean of (red + green) / 2 - blue in the cell
+        const auto [r, g, b] = meanColour(frame, renderer.layout(), scenario.height, c);
+        return (r + g) / 2 - b;
+    };
+    sim::Snapshot s = snapshotAt(scenario, {0, 0}, scenario.birds[0].start, 2);
+    s.actionName = "T";
+    const Image plain = renderer.draw({&s, 1});
+    // The pad (the charger's colour halfway to white) covers most of its cell, under its outline, its bolt and
+    // the grid lines: the cell's mean colour is much nearer to it than the same cell's without a charger (0.66 of
+    // the distance).
+    const auto padDistance = [&](const Image& frame) {
+        const auto mean = meanColour(frame, renderer.layout(), scenario.height, {0, 1});
+        const std::array<int, 3> charger{style.charger.r, style.charger.g, style.charger.b};
+        double d = 0;
+        for (int k = 0; k < 3; ++k) d += std::abs(mean[k] - (charger[k] + 0.55 * (255 - charger[k])));
+        return d;
+    };
+    sim::Scenario noCharger = scenario;
+    noCharger.chargers.clear();
+    const Image grass = render::FrameRenderer(noCharger, gardenOptions()).draw({&s, 1});
+    CHECK(padDistance(plain) < 0.8 * padDistance(grass));
+    // Charging at (0, 1): the bee's cell glows in the charger's colour.
+    s.bee = {0.5, 1.5};
+    const Image resting = renderer.draw({&s, 1});
+    s.actionName = "C";
+    const Image charging = renderer.draw({&s, 1});
+    CHECK(yellow(charging, {0, 1}) > yellow(resting, {0, 1}) + 10);
+    // A failed step: a cross in the failure colour over the bee, and a note in the HUD; none before.
+    CHECK(countColour(charging, style.failure) == 0);
+    s.failed = true;
+    const Image failed = renderer.draw({&s, 1});
+    const std::vector<bool> cross = cellMask(failed, renderer.layout(), scenario.height, {0, 1}, style.failure);
+    CHECK(std::count(cross.begin(), cross.end(), true) > 50);
+    CHECK(countColour(failed, style.failure) > std::count(cross.begin(), cross.end(), true));
+}
+
 TEST_CASE("frame 0 shows the bee at its start cell", "[render][frame]") {
     const sim::Scenario scenario = gardenScenario();
     const render::FrameRenderer renderer(scenario, gardenOptions());

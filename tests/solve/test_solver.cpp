@@ -115,6 +115,24 @@ TEST_CASE("an end component that avoids the goal violates Assumption 1", "[solve
     CHECK_THROWS_AS(evaluatePolicy(p, o, loop), base::ModelError);
 }
 
+TEST_CASE("the Assumption 1 error names the states of one end component", "[solver]") {
+    // s0 --a--> s1 or --stop--> g; s1 --a--> s2; s2 --a--> s1. Every state can avoid g forever, but only {s1, s2}
+    // is an end component: s0 cannot come back once it left.
+    Product p = makeProduct({{{"a", {{1, 1.0}}}, {"stop", {{3, 1.0}}}}, {{"a", {{2, 1.0}}}}, {{"a", {{1, 1.0}}}}, {}},
+                            {-1, -1, -1, 0}, 1);
+    CHECK(improperStates(p.model) == std::vector<StateId>{0, 1, 2});
+    CHECK(endComponent(p.model) == std::vector<StateId>{1, 2});
+    SolverOptions named;
+    named.stateName = [](StateId x) { return "x" + std::to_string(x); };
+    named.assumptionHint = "try harder";
+    CHECK_THROWS_WITH(WeightedSolver(p, makeObjectives({0}), named),
+                      Catch::Contains("holds the product states x1; x2; 3 product states can avoid the goal") &&
+                          Catch::EndsWith(". try harder"));
+    // Without improper states there is no end component to name.
+    Product fine = makeProduct({{{"stop", {{1, 1.0}}}}, {}}, {-1, 0}, 1);
+    CHECK(endComponent(fine.model).empty());
+}
+
 TEST_CASE("topological order and occupation measure", "[solver]") {
     Product p = makeProduct({{{"a", {{1, 0.5}, {2, 0.5}}}}, {{"a", {{2, 1.0}}}}, {}}, {-1, -1, 0}, 1);
     auto order = topologicalOrder(p.model);

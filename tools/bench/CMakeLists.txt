@@ -21,3 +21,9 @@ target_compile_definitions(bench_rollouts PRIVATE POPLAR_SOURCE_DIR="${PROJECT_S
 add_executable(bench_prefs bench_prefs.cpp)
 target_link_libraries(bench_prefs PRIVATE poplar::prefs poplar::io benchmark::benchmark)
 target_compile_definitions(bench_prefs PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Cyclic (charger) gardens against acyclic ones, and the cost of interval iteration against 1 / bee.failure
+# (docs/benchmarks.md, "Cyclic gardens").
+add_executable(bench_cyclic bench_cyclic.cpp)
+target_link_libraries(bench_cyclic PRIVATE poplar::solve poplar::io poplar::garden benchmark::benchmark)
+target_compile_definitions(bench_cyclic PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -55,6 +55,7 @@ void checkPlanOptions(const PlanOptions& o, const LoadedModel& model) { weightVe
 planner::PlanRequest makeRequest(const PlanOptions& o, const LoadedModel& model) {
     planner::PlanRequest r;
     r.order = orderFor(o, model);
+    if (model.scenario) r.solverOptions.assumptionHint = sim::GardenMdp::assumptionHint(*model.scenario);
     r.weights = weightVectors(o, objectiveCount(o, model));
     r.randomCount = o.random;
     r.seed = o.seed;

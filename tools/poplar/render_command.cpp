@@ -174,11 +174,14 @@ void renderMovie(const Scene& scene, const RenderCommandOptions& o, const Target
     // Snapshots come one per physics step: physics_hz per simulated second plays in real time.
     const double fps = videoFps(o, *scene.model.scenario);
     const render::MovieOptions movie{o.fps, o.hold, fps};
-    const render::OutcomeCard card{
+    render::OutcomeCard card{
         scene.className(r.record),
         scene.selected.outcomes[r.record.finalClass],
         static_cast<int>(r.record.steps),
         {scene.policyName() + ", seed " + std::to_string(scene.seed) + ", rollout " + std::to_string(o.rollout)}};
+    const sim::GardenTrace* trace = sim::gardenTrace(r.trajectory);
+    if (trace && !trace->poses.empty() && trace->poses.back().failed)
+        card.details.push_back("the last step failed (bee.failure): the run ended there");
 
     FanOut sinks;
     std::optional<render::PngFolderWriter> folder;

@@ -217,6 +217,7 @@ Observed observe(const RegressionCase& c, const RegressionOptions& options) {
         if (request.front) request.frontOptions.epsilon = e.front->epsilon.value;
         request.solverOptions.threads = static_cast<std::size_t>(std::max(1, options.threads));
         request.productOptions.threads = request.solverOptions.threads;
+        request.solverOptions.assumptionHint = c.world->assumptionHint();
         // As `poplar plan`: the implicit product unless rollouts need the stored one.
         const planner::StoredMdpRows rows(c.world->mdp());
         const bool implicit = std::none_of(e.validations.begin(), e.validations.end(),

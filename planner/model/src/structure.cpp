@@ -88,4 +88,72 @@ std::optional<Levels> levelsOf(const SparseModel& m) {
     return out;
 }
 
+std::vector<StateId> endComponent(const SparseModel& m) {
+    const std::vector<StateId> improper = improperStates(m);
+    const StateId n = m.numStates();
+    std::vector<char> in(n, 0);
+    for (StateId s : improper) in[s] = 1;
+    // The graph: from s to the successors of its rows that stay among the improper states.
+    auto stays = [&](RowId r) {
+        const auto succ = m.successors(r);
+        return std::all_of(succ.begin(), succ.end(), [&](StateId t) { return in[t] != 0; });
+    };
+    std::vector<std::vector<StateId>> next(n);
+    for (StateId s : improper)
+        for (RowId r = m.rowBegin(s); r < m.rowEnd(s); ++r)
+            if (stays(r)) next[s].insert(next[s].end(), m.successors(r).begin(), m.successors(r).end());
+
+    // Tarjan's strongly connected components, iteratively; a component is bottom when no edge leaves it.
+    constexpr std::uint32_t kUnseen = UINT32_MAX;
+    std::vector<std::uint32_t> order(n, kUnseen), low(n, 0), component(n, kUnseen);
+    std::vector<StateId> stack;
+    std::vector<std::pair<StateId, std::size_t>> calls;  // (state, next edge to look at)
+    std::uint32_t counter = 0, components = 0;
+    std::vector<std::vector<StateId>> members;
+    for (StateId root : improper) {
+        if (order[root] != kUnseen) continue;
+        calls.push_back({root, 0});
+        order[root] = low[root] = counter++;
+        stack.push_back(root);
+        while (!calls.empty()) {
+            auto& [s, edge] = calls.back();
+            if (edge < next[s].size()) {
+                const StateId t = next[s][edge++];
+                if (order[t] == kUnseen) {
+                    order[t] = low[t] = counter++;
+                    stack.push_back(t);
+                    calls.push_back({t, 0});
+                } else if (component[t] == kUnseen) {
+                    low[s] = std::min(low[s], order[t]);
+                }
+                continue;
+            }
+            const StateId done = s;
+            calls.pop_back();
+            if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[done]);
+            if (low[done] != order[done]) continue;
+            std::vector<StateId>& c = members.emplace_back();
+            StateId t;
+            do {
+                t = stack.back();
+                stack.pop_back();
+                component[t] = components;
+                c.push_back(t);
+            } while (t != done);
+            ++components;
+        }
+    }
+    std::vector<StateId> best;
+    for (const std::vector<StateId>& c : members) {
+        const bool bottom = std::all_of(c.begin(), c.end(), [&](StateId s) {
+            return std::all_of(next[s].begin(), next[s].end(), [&](StateId t) { return component[t] == component[s]; });
+        });
+        if (bottom && (best.empty() || *std::min_element(c.begin(), c.end()) < best.front())) {
+            best = c;
+            std::sort(best.begin(), best.end());
+        }
+    }
+    return best;
+}
+
 }  // namespace poplar::planner

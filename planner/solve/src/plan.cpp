@@ -32,12 +32,16 @@ nlohmann::json policyJson(const WeightedResult& r, const Pdfa& pdfa, const std::
             {"gap", r.gap}};
 }
 
-/// The solver of a stored or implicit product; an allocation that fails is a LimitError at the model's file and
-/// line.
+/// The solver of a stored or implicit product, with `options`; an allocation that fails is a LimitError, and the
+/// Assumption 1 error a ModelError, at the model's file and line.
 template <class ProductModel>
-WeightedSolver solverFor(const ProductModel& product, const Plan& plan, const PlanRequest& request) {
+WeightedSolver solverFor(const ProductModel& product, const Plan& plan, const PlanRequest& request,
+                         const SolverOptions& options) {
     try {
-        return WeightedSolver(product, plan.objectives, request.solverOptions);
+        return WeightedSolver(product, plan.objectives, options);
+    } catch (const base::ModelError& e) {  // Assumption 1: at the model's file and line
+        if (!e.where().file.empty() || request.productOptions.source.file.empty()) throw;
+        throw base::ModelError(request.productOptions.source, e.what());
     } catch (const std::bad_alloc&) {
         throw base::LimitError(request.productOptions.source,
                                "out of memory while preparing the solver for the product of " +
@@ -73,7 +77,9 @@ Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& reques
     const SparseModel& m = plan.product.model;
     plan.sizes = {mdp.numStates(), mdp.model().numTransitions(), m.numStates(), m.numRows(), m.numTransitions()};
     t = std::chrono::steady_clock::now();
-    const WeightedSolver solver = solverFor(plan.product, plan, request);
+    SolverOptions options = request.solverOptions;  // states named "(s, q)" in the Assumption 1 error
+    if (!options.stateName) options.stateName = [&](StateId x) { return productStateName(plan.product, mdp, pdfa, x); };
+    const WeightedSolver solver = solverFor(plan.product, plan, request, options);
     plan.timings.setup = secondsSince(t);
     solveRequest(plan, solver, request);
     return plan;
@@ -89,7 +95,7 @@ Plan makePlan(const MdpRows& mdp, const Pdfa& pdfa, const PlanRequest& request, 
     const MdpSize size = mdp.storedSize().value_or(space.reachableMdp());
     plan.sizes = {size.states, size.transitions, space.numStates(), space.numRows(), space.numTransitions()};
     t = std::chrono::steady_clock::now();
-    const WeightedSolver solver = solverFor(space, plan, request);
+    const WeightedSolver solver = solverFor(space, plan, request, request.solverOptions);
     plan.timings.setup = secondsSince(t);
     solveRequest(plan, solver, request);
     return plan;

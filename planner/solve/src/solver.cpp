@@ -47,29 +47,64 @@ std::vector<char> optimalRows(const Product& p, const std::vector<double>& value
     return optimal;
 }
 
-/// Interval iteration (Gauss-Seidel) from below (min reward) and above (max reward) until upper - lower <=
-/// precision everywhere; sound under Assumption 1. Returns the final gap and iteration count.
+/// Per state, the classes of the goal states reachable from it (a backward search from each class's goals).
+std::vector<ClassMask> reachableClasses(const Product& p) {
+    const SparseModel& m = p.model;
+    const StateId n = m.numStates();
+    // The reversed graph in CSR form: the predecessors of t are from[start[t] .. start[t + 1]).
+    std::vector<std::uint32_t> start(std::size_t(n) + 1, 0);
+    for (StateId t : m.column()) ++start[t + 1];
+    for (StateId t = 0; t < n; ++t) start[t + 1] += start[t];
+    std::vector<StateId> from(m.column().size());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (StateId s = 0; s < n; ++s)
+        for (RowId r = m.rowBegin(s); r < m.rowEnd(s); ++r)
+            for (StateId t : m.successors(r)) from[fill[t]++] = s;
+    std::vector<ClassMask> mask(n, 0);
+    std::vector<StateId> queue;
+    for (std::uint32_t c = 0; c < p.numClasses; ++c) {
+        const ClassMask bit = ClassMask{1} << c;
+        queue.clear();
+        for (StateId s = 0; s < n; ++s)
+            if (p.goalClass[s] == c) mask[s] |= bit, queue.push_back(s);
+        for (std::size_t head = 0; head < queue.size(); ++head)
+            for (std::uint32_t k = start[queue[head]]; k < start[queue[head] + 1]; ++k)
+                if (!(mask[from[k]] & bit)) mask[from[k]] |= bit, queue.push_back(from[k]);
+    }
+    return mask;
+}
+
+/// Interval iteration (Gauss-Seidel) until upper - lower <= precision everywhere; sound under Assumption 1. A
+/// state's bounds start at the least and the greatest reward of the goal classes it can reach (every policy's
+/// value there is a mixture of those), so a state that can reach only one class is exact from the start; exact
+/// states (lower = upper) are skipped. Returns the final gap and iteration count.
 struct IntervalResult {
     double gap = 0;
     std::size_t iterations = 0;
     double lower = 0, upper = 0;  // at x0
 };
 
-IntervalResult intervalIteration(const Product& p, const std::vector<double>& reward, const std::vector<char>* allowed,
+IntervalResult intervalIteration(const Product& p, const std::vector<ClassMask>& reachable,
+                                 const std::vector<double>& reward, const std::vector<char>* allowed,
                                  const SolverOptions& opt, std::vector<double>& value) {
     const SparseModel& m = p.model;
-    const double lo = *std::min_element(reward.begin(), reward.end());
-    const double hi = *std::max_element(reward.begin(), reward.end());
-    std::vector<double> lower(m.numStates(), lo), upper(m.numStates(), hi);
-    for (StateId s = 0; s < m.numStates(); ++s)
-        if (p.isGoal(s)) lower[s] = upper[s] = reward[p.goalClass[s]];
-    double gap = hi - lo;
+    std::vector<double> lower(m.numStates()), upper(m.numStates());
+    double gap = 0.0;
+    for (StateId s = 0; s < m.numStates(); ++s) {
+        lower[s] = std::numeric_limits<double>::infinity();
+        upper[s] = -lower[s];
+        for (std::uint32_t c = 0; c < p.numClasses; ++c)
+            if ((reachable[s] >> c) & 1u)
+                lower[s] = std::min(lower[s], reward[c]), upper[s] = std::max(upper[s], reward[c]);
+        POPLAR_ASSERT(lower[s] <= upper[s], "a state that reaches no goal (Assumption 1 was checked)");
+        gap = std::max(gap, upper[s] - lower[s]);
+    }
     std::size_t it = 0;
     while (gap > opt.precision && it < opt.maxIterations) {
         ++it;
         gap = 0.0;
         for (StateId s = m.numStates(); s-- > 0;) {
-            if (p.isGoal(s)) continue;
+            if (p.isGoal(s) || lower[s] == upper[s]) continue;
             double bl = -std::numeric_limits<double>::infinity(), bu = bl;
             for (RowId r = m.rowBegin(s); r < m.rowEnd(s); ++r) {
                 if (allowed && !(*allowed)[r]) continue;
@@ -107,25 +142,29 @@ std::vector<RowId> greedy(const Product& p, const std::vector<double>& value, co
     return choice;
 }
 
-std::string describeStates(const std::vector<StateId>& states) {
-    std::string out;
-    for (std::size_t i = 0; i < states.size() && i < 10; ++i) out += (i ? ", " : "") + std::to_string(states[i]);
-    if (states.size() > 10) out += ", ... (" + std::to_string(states.size()) + " states)";
-    return out;
+/// The Assumption 1 error: a few states of an end component, how many states can avoid the goal, the hint.
+base::ModelError improperError(const SparseModel& m, const SolverOptions& options) {
+    constexpr std::size_t kNamed = 4;
+    const std::vector<StateId> component = endComponent(m);
+    const std::size_t improper = improperStates(m).size();
+    std::string names;
+    for (std::size_t i = 0; i < component.size() && i < kNamed; ++i)
+        names += (i ? "; " : "") + (options.stateName ? options.stateName(component[i]) : std::to_string(component[i]));
+    if (component.size() > kNamed) names += "; ... (" + std::to_string(component.size()) + " states)";
+    std::string message =
+        "Assumption 1 violated: some policy never reaches a goal state (the run never ends); an end component "
+        "that avoids the goal states holds the product states " +
+        names + "; " + std::to_string(improper) + " product states can avoid the goal forever";
+    if (!options.assumptionHint.empty()) message += ". " + options.assumptionHint;
+    return base::ModelError(message);
 }
 
 }  // namespace
 
 WeightedSolver::WeightedSolver(const Product& product, const Objectives& objectives, SolverOptions options)
     : product_(&product), objectives_(objectives), options_(options), order_(topologicalOrder(product.model)) {
-    if (!order_) {
-        const auto bad = improperStates(product.model);
-        if (!bad.empty())
-            throw base::ModelError(
-                "Assumption 1 violated: an end component avoids the goal states, so some policy is "
-                "not proper; product states: " +
-                describeStates(bad));
-    }
+    if (!order_ && !improperStates(product.model).empty()) throw improperError(product.model, options_);
+    if (!order_) reachable_ = reachableClasses(product);
     ClassMask present = 0;
     for (StateId x = 0; x < product.model.numStates(); ++x)
         if (product.isGoal(x)) present |= ClassMask{1} << product.goalClass[x];
@@ -397,7 +436,7 @@ WeightedResult WeightedSolver::solveCyclic(const std::vector<double>& weights) c
     res.weights = weights;
     std::vector<double> value;
     std::vector<RowId> choice;
-    const IntervalResult ii = intervalIteration(*product_, reward, nullptr, options_, value);
+    const IntervalResult ii = intervalIteration(*product_, reachable_, reward, nullptr, options_, value);
     const double tol = std::max(options_.tieTolerance, 2 * ii.gap);
     res.gap = ii.gap;
     res.iterations = ii.iterations;
@@ -407,7 +446,7 @@ WeightedResult WeightedSolver::solveCyclic(const std::vector<double>& weights) c
         const std::vector<double> secondary =
             classRewards(objectives_, product_->numClasses, std::vector<double>(weights.size(), 1.0));
         const std::vector<char> optimal = optimalRows(*product_, value, tol);
-        const IntervalResult ii2 = intervalIteration(*product_, secondary, &optimal, options_, value);
+        const IntervalResult ii2 = intervalIteration(*product_, reachable_, secondary, &optimal, options_, value);
         res.iterations += ii2.iterations;
         choice = greedy(*product_, value, &optimal, std::max(tol, 2 * ii2.gap));
     } else {

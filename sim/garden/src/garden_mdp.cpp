@@ -19,19 +19,27 @@ constexpr StateId kNoState = UINT32_MAX;
 /// Largest dense index (4 bytes per entry).
 constexpr std::uint64_t kMaxKeys = std::uint64_t{1} << 24;
 
-enum Action : planner::ActionId { kNorth, kSouth, kEast, kWest, kStay, kStop };
-constexpr std::array<const char*, 6> kActionNames{"N", "S", "E", "W", "T", "stop"};
+// Action ids; C (charge) comes last so that a garden without chargers has exactly the paper's six actions. Rows
+// follow the order N, S, E, W, T, C, stop.
+enum Action : planner::ActionId { kNorth, kSouth, kEast, kWest, kStay, kStop, kCharge };
+constexpr std::array<const char*, 7> kActionNames{"N", "S", "E", "W", "T", "stop", "C"};
 constexpr std::array<int, 4> kDx{0, 0, 1, -1};  // per move action N, S, E, W
 constexpr std::array<int, 4> kDy{1, -1, 0, 0};
 
-/// The actions available in s: only stop on an empty battery, hide (T) or stop under a bird, else all six.
-std::span<const Action> actionsOf(const GardenState& s) {
+/// The actions available in s, in row order: on an empty battery stop, and C on a charger; under a bird hide (T),
+/// C on a charger below `full` and stop; else N, S, E, W, T, C on a charger below `full` and stop.
+std::span<const Action> actionsOf(const GardenState& s, bool onCharger, int full) {
     static constexpr Action kAll[] = {kNorth, kSouth, kEast, kWest, kStay, kStop};
+    static constexpr Action kAllCharge[] = {kNorth, kSouth, kEast, kWest, kStay, kCharge, kStop};
     static constexpr Action kHide[] = {kStay, kStop};
+    static constexpr Action kHideCharge[] = {kStay, kCharge, kStop};
     static constexpr Action kLand[] = {kStop};
-    if (s.battery == 0) return kLand;
-    if (s.birdOnBee()) return kHide;
-    return kAll;
+    static constexpr Action kLandCharge[] = {kCharge, kStop};
+    using Actions = std::span<const Action>;
+    if (s.battery == 0) return onCharger ? Actions(kLandCharge) : Actions(kLand);
+    const bool charge = onCharger && s.battery < full;
+    if (s.birdOnBee()) return charge ? Actions(kHideCharge) : Actions(kHide);
+    return charge ? Actions(kAllCharge) : Actions(kAll);
 }
 
 int weatherIndex(Weather w, int dryCount) { return w.raining ? dryCount + w.count : w.count; }
@@ -86,7 +94,10 @@ Digits splitKey(std::uint64_t k, const std::vector<std::vector<Cell>>& regions, 
 class StepTables {
   public:
     StepTables(const Scenario& sc, const std::vector<std::vector<int>>& regionIndex)
-        : weatherValues_(sc.rainStart.size() + sc.rainStop.size()), batteryLevels_(std::uint64_t(sc.battery) + 1) {
+        : weatherValues_(sc.rainStart.size() + sc.rainStop.size()),
+          batteryLevels_(std::uint64_t(sc.battery) + 1),
+          full_(sc.battery),
+          survival_(1.0 - sc.failure) {
         const int cells = sc.width * sc.height;
         auto inside = [&](Cell c) { return c.x >= 0 && c.x < sc.width && c.y >= 0 && c.y < sc.height; };
         auto index = [&](Cell c) { return c.x + sc.width * c.y; };
@@ -133,20 +144,23 @@ class StepTables {
         for (int j = 0; j < int(sc.rainStop.size()); ++j) weather_.push_back(weatherRow(true, sc.rainStop, j));
     }
 
-    /// Calls emit(successor key, probability) for each successor of s under move or stay action a; the bee's
-    /// outcomes vary slowest, then each bird's in order, then the weather's.
+    /// Calls emit(successor key, probability) for each successor of s under a move, T or C when the step does
+    /// not fail (probabilities times 1 - failure; those that become 0 are left out); the bee's outcomes vary
+    /// slowest, then each bird's in order, then the weather's.
     template <class Emit>
     void forEachSuccessor(const Digits& s, Action a, Emit&& emit) const {
         const Outcome<int> stay[] = {{s.bee, 1.0}};
+        const bool stays = a == kStay || a == kCharge;
         const std::span<const Outcome<int>> bee =
-            a == kStay ? std::span<const Outcome<int>>(stay) : bee_[std::size_t(s.bee) * 4 + a];
+            stays ? std::span<const Outcome<int>>(stay) : bee_[std::size_t(s.bee) * 4 + a];
         const auto& weather = weather_[std::size_t(s.weather)];
-        const auto battery = std::uint64_t(s.battery - 1);
+        const auto battery = std::uint64_t(a == kCharge ? full_ : s.battery - 1);
         for (const auto& b : bee)
             forEachBirds(s, 0, std::uint64_t(b.value), b.probability, [&](std::uint64_t code, double p) {
-                for (const auto& w : weather)
-                    emit((code * weatherValues_ + std::uint64_t(w.value)) * batteryLevels_ + battery,
-                         p * w.probability);
+                for (const auto& w : weather) {
+                    const double q = p * w.probability * survival_;
+                    if (q > 0) emit((code * weatherValues_ + std::uint64_t(w.value)) * batteryLevels_ + battery, q);
+                }
             });
     }
 
@@ -163,6 +177,8 @@ class StepTables {
     }
 
     std::uint64_t weatherValues_, batteryLevels_;
+    int full_;
+    double survival_;                                            // 1 - bee.failure
     std::vector<std::uint64_t> radix_;                           // per bird, its region's size
     std::vector<std::vector<Outcome<int>>> bee_;                 // [cell * 4 + move action]
     std::vector<std::vector<std::vector<Outcome<int>>>> birds_;  // [bird][region index]
@@ -223,6 +239,7 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes)
     POPLAR_ASSERT(sc.beeStart.x >= 0 && sc.beeStart.x < width_ && sc.beeStart.y >= 0 && sc.beeStart.y < height_,
                   "bee start outside the grid");
     POPLAR_ASSERT(!sc.isObstacle(sc.beeStart), "bee start on an obstacle");
+    POPLAR_ASSERT(sc.failure >= 0 && sc.failure <= 1, "bee.failure outside [0, 1]");
     POPLAR_ASSERT(sc.birds.size() <= kMaxBirds, "more than kMaxBirds birds");
     for (const Bird& bird : sc.birds) POPLAR_ASSERT(bird.roams(bird.start), "bird start outside its region");
     POPLAR_ASSERT(sc.flowers.size() <= planner::kMaxPropositions, "more than 64 flower kinds");
@@ -254,15 +271,15 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes)
     auto digits = [&](std::uint64_t k) {
         return splitKey(k, regions_, std::uint64_t(dryCount_ + rainCount_), std::uint64_t(battery_ + 1));
     };
+    auto actions = [&](const GardenState& s) { return actionsOf(s, sc.isCharger(s.bee), sc.battery); };
+    const bool fails = sc.failure > 0;
     std::size_t rows = 0, entries = 0;  // to size the builder exactly
     for (std::size_t i = 0; i < states_.size(); ++i) {
         const Digits d = digits(keys_[i]);
-        for (Action a : actionsOf(states_[i])) {
+        for (Action a : actions(states_[i])) {
             ++rows;
-            if (a == kStop) {
-                ++entries;
-                continue;
-            }
+            if (a == kStop || fails) ++entries;  // s_bot
+            if (a == kStop) continue;
             steps.forEachSuccessor(d, a, [&](std::uint64_t t, double) {
                 ++entries;
                 StateId& slot = index_[t];
@@ -290,7 +307,8 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes)
     const auto terminal = static_cast<StateId>(states_.size());
     planner::SparseModelBuilder builder;
     builder.reserve(terminal + 1, rows, entries);
-    for (const char* name : kActionNames) builder.actionId(name);
+    for (std::size_t a = 0; a < kActionNames.size(); ++a)
+        if (a != kCharge || !sc.chargers.empty()) builder.actionId(kActionNames[a]);
     builder.setMergeDuplicates(false);  // StepTables yields distinct successors
     std::vector<Label> labels;
     std::vector<std::string> names;
@@ -300,13 +318,14 @@ planner::LabeledMdp GardenMdp::build(const Scenario& sc, std::uint64_t maxBytes)
         const GardenState& s = states_[id];
         const Digits d = digits(keys_[id]);
         builder.startState();
-        for (Action a : actionsOf(s)) {
+        for (Action a : actions(s)) {
             builder.startRow(a);
             if (a == kStop) {
                 builder.addEntry(terminal, 1.0);
                 continue;
             }
             steps.forEachSuccessor(d, a, [&](std::uint64_t t, double p) { builder.addEntry(index_[t], p); });
+            if (fails) builder.addEntry(terminal, sc.failure);  // the step fails: the run ends
         }
         labels.push_back(labelOf(sc, s));
         names.push_back(nameOf(s));
@@ -360,6 +379,13 @@ Label GardenMdp::labelOf(const Scenario& scenario, const GardenState& s) {
     if (s.weather.raining || s.birdOnBee()) return 0;
     const int kind = scenario.flowerAt(s.bee);
     return kind < 0 ? 0 : Label{1} << kind;
+}
+
+std::string GardenMdp::assumptionHint(const Scenario& scenario) {
+    if (scenario.chargers.empty() || scenario.failure > 0) return "";
+    return "With chargers and bee.failure 0 the bee can charge forever; give bee.failure a positive probability "
+           "(the chance that a step ends the run, e.g. 0.01) in " +
+           (scenario.sourceFile.empty() ? std::string("the scenario") : scenario.sourceFile);
 }
 
 std::string GardenMdp::nameOf(const GardenState& s) {

@@ -15,6 +15,7 @@ namespace {
 struct ActionKind {
     bool stop = false;
     Move move = Move::Stay;
+    bool charge = false;  // the bee stays and its battery is full again
 };
 
 ActionKind actionKind(const std::string& name) {
@@ -23,7 +24,8 @@ ActionKind actionKind(const std::string& name) {
     if (name == "E") return {false, Move::East};
     if (name == "W") return {false, Move::West};
     if (name == "T") return {false, Move::Stay};
-    POPLAR_ASSERT(name == "stop", "the product's actions are not the garden's N, S, E, W, T, stop");
+    if (name == "C") return {false, Move::Stay, true};
+    POPLAR_ASSERT(name == "stop", "the product's actions are not the garden's N, S, E, W, T, C, stop");
     return {true, Move::Stay};
 }
 
@@ -182,6 +184,7 @@ class PhysicsWorker final : public RolloutWorker {
         std::uint32_t component = 0;
         std::uint32_t q = 0;
         GardenState state;
+        bool failed = false;  // the last step failed (bee.failure)
         Weather nextWeather;
         std::vector<Cell> birdTargets;
         planner::ActionId action = 0;
@@ -210,6 +213,7 @@ class PhysicsWorker final : public RolloutWorker {
         readBirds(k);
         slot.state.weather = Weather{false, 0};
         slot.state.battery = m_.scenario.battery;
+        slot.failed = false;
         slot.component = m_.policy.drawComponent(slot.rng);
         slot.q = m_.pdfa.initial();
         observeLabel(k);
@@ -254,6 +258,12 @@ class PhysicsWorker final : public RolloutWorker {
             if (record_.poses) pushSnapshot(k, static_cast<int>(slot.record.steps));
             return false;
         }
+        // One uniform when steps can fail: the step ends the run instead (s_bot; q keeps its state).
+        slot.failed = m_.scenario.failure > 0 && slot.rng.uniform() < m_.scenario.failure;
+        if (slot.failed) {
+            if (record_.poses) pushSnapshot(k, static_cast<int>(slot.record.steps));
+            return false;
+        }
         const Move move = m_.actuate(kind.move, slot.rng);
         m_.birdSteps(slot.state.birds, slot.birdTargets, slot.rng);
         slot.nextWeather = m_.weatherStep(slot.state.weather, slot.rng);
@@ -270,7 +280,7 @@ class PhysicsWorker final : public RolloutWorker {
         slot.state.bee = world_.beeCell(k);
         readBirds(k);
         slot.state.weather = slot.nextWeather;
-        slot.state.battery -= 1;
+        slot.state.battery = m_.actions[slot.action].charge ? m_.scenario.battery : slot.state.battery - 1;
         observeLabel(k);
         if (record_.poses) fillBookkeeping(slot, static_cast<int>(slot.record.steps), slot.trace->poses.back());
     }
@@ -291,6 +301,7 @@ class PhysicsWorker final : public RolloutWorker {
         s.className = m_.pdfa.classNames()[m_.pdfa.classOf(slot.q)];
         s.actionName = slot.record.steps == 0 ? "" : m_.product.model.actionNames()[slot.action];
         s.hidden = slot.state.birdOnBee();
+        s.failed = slot.failed;
     }
 
     /// Appends a snapshot of slot k; step < 0 means "during the current decision step".

@@ -146,7 +146,7 @@ void readBirds(const Reader& r, const YamlMap& top, Scenario& s) {
         s.birds.push_back(readBird(r, list[i], "birds[" + std::to_string(i) + "]", s));
 }
 
-/// No obstacle may lie where the bee must be able to go: a flower, the bee's start, a bird's region.
+/// No obstacle may lie where the bee must be able to go: a flower, the bee's start, a bird's region, a charger.
 void checkObstacles(const Reader& r, const YAML::Node& n, const Scenario& s) {
     for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
         const Cell c = s.obstacles[i];
@@ -154,6 +154,7 @@ void checkObstacles(const Reader& r, const YAML::Node& n, const Scenario& s) {
         if (const int kind = s.flowerAt(c); kind >= 0) clash = "has flower '" + s.flowers[kind].name + "'";
         if (c == s.beeStart) clash = "is the bee's start";
         if (s.inBirdRegion(c)) clash = "is in a bird's region";
+        if (s.isCharger(c)) clash = "is a charger";
         if (!clash.empty())
             r.fail(n[i], "garden.obstacles[" + std::to_string(i) + "]",
                    "cell " + cellText(c) + " is an obstacle but " + clash);
@@ -167,18 +168,20 @@ Scenario readScenario(const Reader& r, const YAML::Node& root, const std::string
                 {"name", "garden", "bee", "bird", "birds", "rain", "preferences", "order", "sim", "expect"});
     s.name = r.readString(top.required("name"), "name");
 
-    YamlMap garden(r, top.required("garden"), "garden", {"width", "height", "flowers", "obstacles"});
+    YamlMap garden(r, top.required("garden"), "garden", {"width", "height", "flowers", "obstacles", "chargers"});
     s.gardenLine = garden.line();
     s.width = r.integer(garden.required("width"), "garden.width", 1, kMaxGridSide);
     s.height = r.integer(garden.required("height"), "garden.height", 1, kMaxGridSide);
     readFlowers(r, garden.required("flowers"), "garden.flowers", s);
     const YAML::Node obstacles = garden.get("obstacles");
     if (obstacles) s.obstacles = r.readCells(obstacles, "garden.obstacles", s.width, s.height);
+    if (garden.has("chargers")) s.chargers = r.readCells(garden.get("chargers"), "garden.chargers", s.width, s.height);
 
-    YamlMap bee(r, top.required("bee"), "bee", {"start", "battery", "intended"});
+    YamlMap bee(r, top.required("bee"), "bee", {"start", "battery", "intended", "failure"});
     s.beeStart = r.readCell(bee.required("start"), "bee.start", s.width, s.height);
     s.battery = r.integer(bee.required("battery"), "bee.battery", 0, kMaxBattery);
     if (bee.has("intended")) s.intended = r.probability(bee.get("intended"), "bee.intended");
+    if (bee.has("failure")) s.failure = r.probability(bee.get("failure"), "bee.failure");
 
     readBirds(r, top, s);
 
@@ -225,6 +228,8 @@ std::vector<Cell> Scenario::birdStarts() const {
 }
 
 bool Scenario::isObstacle(Cell c) const { return std::find(obstacles.begin(), obstacles.end(), c) != obstacles.end(); }
+
+bool Scenario::isCharger(Cell c) const { return std::find(chargers.begin(), chargers.end(), c) != chargers.end(); }
 
 bool Scenario::isOpen(Cell c) const { return c.x >= 0 && c.x < width && c.y >= 0 && c.y < height && !isObstacle(c); }
 

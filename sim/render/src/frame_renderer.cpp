@@ -83,6 +83,10 @@ class FramePainter {
             const sim::Vec2 p = cellCentre(c);
             glyphs_.hedge(p.x, p.y, 0.5 * l_.cellPixels);
         }
+        for (const sim::Cell& c : sc.chargers) {
+            const sim::Vec2 p = cellCentre(c);
+            glyphs_.charger(p.x, p.y, 0.5 * l_.cellPixels);
+        }
         cv::rectangle(image_, toCv(l_.grid), draw::bgr(draw::shade(s_.gridLine, 0.8)), 2 * thin);
         coordinates();
         for (std::size_t k = 0; k < sc.flowers.size(); ++k)
@@ -127,10 +131,17 @@ class FramePainter {
         cv::blendLinear(target, solid, w1, w2, target);
     }
 
+    /// The bee; glowing while it charges, crossed out when its step failed.
     void bee(std::span<const sim::Snapshot> history) {
         const sim::Snapshot& now = history.back();
         const sim::Vec2 p = r_.toPixel(now.bee);
-        glyphs_.bee(p.x, p.y, beePixels(now), beeHeading(history));
+        const double r = beePixels(now);
+        if (now.actionName == "C" && !now.failed)
+            draw::blended(image_, toCv(l_.grid), 0.55, [&](cv::Mat& layer, cv::Point2d o) {
+                draw::disc(layer, p.x - o.x, p.y - o.y, 2.2 * r, s_.charger);
+            });
+        glyphs_.bee(p.x, p.y, r, beeHeading(history));
+        if (now.failed) glyphs_.cross(p.x, p.y, 1.6 * r, s_.failure);
     }
 
     /// The birds; when the bee hides, the hiding marker round the bird nearest to it (the one in its cell).
@@ -298,8 +309,8 @@ void FramePainter::legend(int bottom) {
     const auto& sc = r_.scenario();
     const int x0 = l_.panel.x + px(22), columnWidth = (l_.panel.width - 2 * px(22)) / 2;
     const int rowHeight = px(30), icon = px(11);
-    const bool hedges = !sc.obstacles.empty();
-    const int others = 5 + (hedges ? 1 : 0);
+    const bool hedges = !sc.obstacles.empty(), chargers = !sc.chargers.empty();
+    const int others = 5 + (hedges ? 1 : 0) + (chargers ? 1 : 0);
     const int rows = std::max(static_cast<int>(sc.flowers.size()), others);
     const int top = bottom - px(14) - rows * rowHeight;
     const draw::Font f = font(0.48);
@@ -328,6 +339,7 @@ void FramePainter::legend(int bottom) {
         cv::rectangle(image_, sw, draw::bgr(draw::shade(s_.birdRegion, 0.9)), std::max(1, px(2)));
     });
     if (hedges) item(1, other++, "obstacle", [&](double x, double y) { glyphs_.hedge(x, y, icon); });
+    if (chargers) item(1, other++, "charger", [&](double x, double y) { glyphs_.charger(x, y, icon * 1.2); });
     item(1, other++, "bee's trail", [&](double x, double y) {
         for (int k = 0; k < 4; ++k) {
             const double t = k / 4.0;
@@ -371,6 +383,7 @@ void FramePainter::hud(const sim::Snapshot& now) {
 
     y += row;
     hudLabel("BATTERY", y);
+    if (now.actionName == "C" && !now.failed) glyphs_.bolt(valueX - px(14), y - px(7), px(9), s_.charger);
     {
         const int full = std::max(1, r_.scenario().battery);
         const double fraction = std::clamp(static_cast<double>(now.battery) / full, 0.0, 1.0);
@@ -410,7 +423,10 @@ void FramePainter::hud(const sim::Snapshot& now) {
     classChips(now.className, valueX, y, x1);
 
     y += row;
-    if (now.hidden) {
+    if (now.failed) {
+        glyphs_.cross(valueX + px(11), y - px(7), px(8), s_.failure);
+        draw::drawText(image_, "the step failed: the run ends", {valueX + px(30), y}, font(0.5), s_.failure);
+    } else if (now.hidden) {
         glyphs_.ring(valueX + px(11), y - px(7), px(10), s_.hiding);
         draw::drawText(image_, "hiding under the bird", {valueX + px(30), y}, font(0.5), s_.hiding);
     }

@@ -179,6 +179,29 @@ void Glyphs::hedge(double x, double y, double r) {
     cv::rectangle(image_, square, draw::bgr(draw::shade(s_.hedge, 0.55)), std::max(1, cvRound(r / 12)), cv::LINE_AA);
 }
 
+void Glyphs::charger(double x, double y, double r) {
+    const cv::Rect pad(cvRound(x - 0.8 * r), cvRound(y - 0.8 * r), cvRound(1.6 * r), cvRound(1.6 * r));
+    draw::roundedRect(image_, pad, cvRound(0.25 * r), draw::mix(s_.charger, {255, 255, 255}, 0.55));
+    draw::roundedRect(image_, pad, cvRound(0.25 * r), draw::shade(s_.charger, 0.75), std::max(1, cvRound(r / 10)));
+    bolt(x, y, 0.55 * r, draw::shade(s_.charger, 0.8));
+}
+
+void Glyphs::bolt(double x, double y, double r, draw::Rgb colour) {
+    // A zigzag: down from the upper right to the middle, a step left, down to the lower left tip, back up.
+    const std::vector<cv::Point> points{
+        draw::subpixel(x + 0.25 * r, y - r),        draw::subpixel(x - 0.45 * r, y + 0.1 * r),
+        draw::subpixel(x - 0.02 * r, y + 0.1 * r),  draw::subpixel(x - 0.25 * r, y + r),
+        draw::subpixel(x + 0.45 * r, y - 0.15 * r), draw::subpixel(x + 0.02 * r, y - 0.15 * r)};
+    draw::fillPolygon(image_, points, colour, draw::shade(colour, 0.7), std::max(1, cvRound(r / 8)));
+}
+
+void Glyphs::cross(double x, double y, double r, draw::Rgb colour) {
+    const int width = std::max(2, cvRound(r / 3));
+    for (int side : {-1, 1})
+        cv::line(image_, draw::subpixel(x - r, y - side * r), draw::subpixel(x + r, y + side * r), draw::bgr(colour),
+                 width, cv::LINE_AA, draw::kShift);
+}
+
 void Glyphs::cloud(double x, double y, double r, bool drops) {
     const draw::Rgb colour{150, 160, 178};
     if (drops)

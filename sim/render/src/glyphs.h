@@ -1,6 +1,6 @@
 #pragma once
-// The marks a frame is made of (flowers, bee, bird, hedge, weather and action icons), drawn at any size so that the
-// garden and the legend use the same pictures. Internal to poplar::render.
+// The marks a frame is made of (flowers, bee, bird, hedge, charger, weather and action icons), drawn at any size so
+// that the garden and the legend use the same pictures. Internal to poplar::render.
 
 #include <opencv2/core.hpp>
 #include <string>
@@ -23,6 +23,12 @@ class Glyphs {
     void bird(double x, double y, double r, double heading);
     /// A hedge filling the square of half-side r around (x, y): an obstacle cell.
     void hedge(double x, double y, double r);
+    /// A charging pad in the square of half-side r around (x, y): a framed light square with a lightning bolt.
+    void charger(double x, double y, double r);
+    /// A lightning bolt of height 2r centred on (x, y).
+    void bolt(double x, double y, double r, draw::Rgb colour);
+    /// A cross of half-size r (a step that failed).
+    void cross(double x, double y, double r, draw::Rgb colour);
     void sun(double x, double y, double r);
     void cloud(double x, double y, double r, bool drops);
     void ring(double x, double y, double r, draw::Rgb colour);

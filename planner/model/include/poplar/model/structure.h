@@ -33,4 +33,10 @@ struct Levels {
 /// among the successors), the states of a level in increasing order; empty when the model has a cycle.
 std::optional<Levels> levelsOf(const SparseModel& model);
 
+/// An end component among the improper states (ascending; empty when there are none): states that some policy
+/// never leaves once in, each with a row whose successors all lie among them, and strongly connected by those
+/// rows. Of the bottom strongly connected components of the improper states under the rows that stay among them,
+/// the one holding the smallest state.
+std::vector<StateId> endComponent(const SparseModel& model);
+
 }  // namespace poplar::planner

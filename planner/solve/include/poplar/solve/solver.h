@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "poplar/product/product.h"
@@ -32,6 +33,11 @@ struct SolverOptions {
     /// docs/design.md. Weights with a negative entry always sweep the whole product.
     bool dominanceReduction = true;
     SimdLevel simd = SimdLevel::kBest;  ///< capped at what the CPU has
+    /// Names product states in the Assumption 1 error (empty: by number); makePlan names them "(s, q)".
+    std::function<std::string(StateId)> stateName{};
+    /// Ends the Assumption 1 error: how the model's source can avoid the end component (e.g. the garden's
+    /// GardenMdp::assumptionHint); "" for none.
+    std::string assumptionHint{};
 };
 
 /// The part of an acyclic product that a sweep for nonnegative weights visits.
@@ -63,7 +69,8 @@ struct ObjectiveRange {
 /// Policies are on the product's state and row numbering.
 class WeightedSolver {
   public:
-    /// Throws ModelError naming states when an end component avoids the goal states (Assumption 1 violated).
+    /// Throws ModelError when an end component avoids the goal states (Assumption 1 violated), naming a few states
+    /// of one (planner::endComponent) and how many states can avoid the goal, then options.assumptionHint.
     WeightedSolver(const Product& product, const Objectives& objectives, SolverOptions options = {});
     /// A solver on an implicit product (acyclic by construction): the reduction reads each product state's rows
     /// once, from the MDP, level by level on options.threads threads; the sweeps visit only the core. Every
@@ -130,6 +137,7 @@ class WeightedSolver {
     SolverOptions options_;
     std::optional<std::vector<StateId>> order_;  // stored and acyclic
     std::vector<bool> structurallyConstant_;
+    std::vector<ClassMask> reachable_;               // cyclic only: per state, the goal classes it can reach
     std::unique_ptr<const detail::SweepCore> core_;  // acyclic only; reduced when options_.dominanceReduction
     mutable std::once_flag fullCoreOnce_;            // the unreduced core, built for the first negative weight
     mutable std::unique_ptr<const detail::SweepCore> fullCore_;

@@ -35,6 +35,7 @@ class Garden final : public World {
     const planner::LabeledMdp& mdp() const override { return garden_.mdp(); }
     const std::string& preferences() const override { return scenario_.preferences; }
     std::optional<planner::StochasticOrder> order() const override { return scenario_.order; }
+    std::string assumptionHint() const override { return GardenMdp::assumptionHint(scenario_); }
     std::vector<std::string> engineNames() const override { return engines_.engineNames(); }
     std::unique_ptr<RolloutEngine> makeEngine(const std::string& name, const planner::Product& product,
                                               const planner::Pdfa& pdfa, const RolloutPolicy& policy) const override {

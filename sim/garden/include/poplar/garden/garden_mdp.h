@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// The planner's abstract view of a garden scenario: the terminating labeled MDP of docs/garden.md (actions N,
-/// S, E, W, T, stop; hiding; battery; weather; labels; several birds, obstacles), reachable part only.
+/// S, E, W, T, C, stop; hiding; battery; weather; labels; several birds, obstacles, chargers, failures), reachable
+/// part only.
 
 #include <cstdint>
 #include <optional>
@@ -35,7 +36,8 @@ struct GardenState {
 
 /// The abstract garden MDP with its state encoding (for the simulator to map observed states to MDP states).
 /// States 0..n-1 are the reachable abstract states in breadth-first order from the start state (so the initial
-/// state is 0); state n is the termination state s_bot. Actions are named N, S, E, W, T and stop.
+/// state is 0); state n is the termination state s_bot. Actions are named N, S, E, W, T, stop and, when the
+/// garden has chargers, C. With chargers the MDP has cycles (charging restores the battery).
 class GardenMdp {
   public:
     /// Builds the reachable MDP of `scenario` (bee.intended is the planner's actuation probability). Throws
@@ -60,6 +62,9 @@ class GardenMdp {
     static planner::Label labelOf(const Scenario& scenario, const GardenState& s);
     /// A readable name such as "bee(0,0) bird(3,1) D0 b12" (one "bird(x,y)" per bird).
     static std::string nameOf(const GardenState& s);
+    /// What to tell a user whose garden violates Assumption 1 (some policy never ends the run): with chargers and
+    /// bee.failure 0 the bee can charge forever, so "set bee.failure > 0"; "" when the scenario is not such a one.
+    static std::string assumptionHint(const Scenario& scenario);
 
   private:
     // The encoding is initialised before mdp_, which build() fills in. A state's dense key is the mixed-radix

@@ -13,7 +13,10 @@
 /// 2. Each decision: the observed state (cells off the physics, weather and battery from the bookkeeping) is
 ///    looked up as a product state (s, q). Unknown (off-model): the rollout ends there with the class of q and
 ///    the off-model flag, as if the bee landed. Otherwise the policy picks a row (RolloutPolicy::choose). `stop`
-///    ends the rollout with the class of q. Any other action costs one battery step and draws, in order: the
+///    ends the rollout with the class of q. Any other action first draws whether the step fails (one uniform,
+///    only when bee.failure > 0): a failed step ends the rollout there with the class of q (the bee falls; the
+///    planner's s_bot). Otherwise it costs one battery step (C instead refills the battery to bee.battery, the
+///    bee staying) and draws, in order: the
 ///    realised move (N/S/E/W only: one uniform; intended with p = scenario.simIntended(), each perpendicular move
 ///    and staying (1 - p)/3; T always stays), each bird's next cell in order (one draw per bird, uniform over
 ///    staying and the 4-neighbours inside its region), the weather (one uniform: from Dk rain starts with

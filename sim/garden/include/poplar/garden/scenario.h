@@ -61,9 +61,11 @@ struct Scenario {
     int height = 4;
     std::vector<FlowerKind> flowers;  ///< in file order; each kind is a proposition
     std::vector<Cell> obstacles;      ///< cells the bee cannot enter (a move into one leaves it where it is)
+    std::vector<Cell> chargers;       ///< cells where the bee can charge (C sets the battery to `battery`)
     Cell beeStart;
     int battery = 12;
     double intended = 1.0;          ///< probability of the intended move
+    double failure = 0.0;           ///< chance that a step other than stop ends the run instead (s_bot)
     std::vector<Bird> birds;        ///< in file order (the `bird:` key is one bird)
     std::vector<double> rainStart;  ///< start[k]: chance rain starts after k dry steps
     std::vector<double> rainStop;   ///< stop[j]: chance rain stops after j rainy steps
@@ -81,6 +83,7 @@ struct Scenario {
     /// The birds' start cells, in order.
     std::vector<Cell> birdStarts() const;
     bool isObstacle(Cell c) const;
+    bool isCharger(Cell c) const;
     /// Whether the bee can be in cell c: inside the grid and not an obstacle.
     bool isOpen(Cell c) const;
 };

@@ -30,6 +30,7 @@ struct Snapshot {
     std::string className;   ///< name of that state's preference class
     std::string actionName;  ///< the action being executed ("" before the first)
     bool hidden = false;     ///< the bee hides from a bird (same cell)
+    bool failed = false;     ///< the step failed and ended the run (bee.failure): the bee fell
 };
 
 }  // namespace poplar::sim

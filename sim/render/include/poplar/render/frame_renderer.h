@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// Draws one instant of a garden rollout from plain snapshots: the grid, flowers (one shape and colour per kind,
-/// with a legend), the bird's region, the bird, the bee with a fading trail, rain, the hiding marker, and a HUD
-/// (step, battery, weather, action, automaton state, outcome class). No physics-engine or imaging-library types.
+/// with a legend), obstacles (hedges), chargers, the birds' regions, the birds, the bee with a fading trail (glowing
+/// while it charges, crossed out when its step failed), rain, the hiding marker, and a HUD (step, battery, weather,
+/// action, automaton state, outcome class). No physics-engine or imaging-library types.
 
 #include <span>
 #include <string>

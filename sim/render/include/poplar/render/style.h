@@ -21,6 +21,8 @@ struct Style {
     draw::Rgb birdRegion{178, 64, 52};  ///< hatching and outline of the bird's region
     double birdRegionAlpha = 0.10;      ///< tint of the region's cells
     draw::Rgb hedge{66, 112, 58};       ///< obstacle cells, drawn as a hedge
+    draw::Rgb charger{236, 178, 20};    ///< charging pads and the glow round a charging bee
+    draw::Rgb failure{204, 36, 36};     ///< the cross over a bee whose step failed, and the HUD's note
     draw::Rgb bee{250, 190, 30};        ///< bee body (its centre pixel has exactly this colour)
     draw::Rgb beeStripe{44, 36, 32};
     draw::Rgb wing{214, 232, 248};

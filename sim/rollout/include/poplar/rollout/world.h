@@ -26,6 +26,9 @@ class World : public EngineFactory {
     virtual const std::string& preferences() const = 0;
     /// The stochastic order the scenario asks for (its `order:`), if any.
     virtual std::optional<planner::StochasticOrder> order() const = 0;
+    /// What ends the planner's Assumption 1 error for this scenario: how to make every run end (the garden's:
+    /// give bee.failure a positive probability); "" when there is nothing to suggest.
+    virtual std::string assumptionHint() const { return ""; }
 };
 
 /// How the scenario files of one kind of world are recognised and read.
