@@ -7,13 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "poplar/garden/garden_mdp.h"
+#include "poplar/garden/garden.h"
 #include "poplar/garden/scenario.h"
-#include "poplar/io/pdfa_yaml.h"
-#include "poplar/product/orders.h"
-#include "poplar/product/product.h"
+#include "poplar/io/preferences.h"
 #include "poplar/solve/pareto.h"
-#include "poplar/solve/solver.h"
+#include "poplar/solve/product_solver.h"
 
 namespace {
 
@@ -21,20 +19,14 @@ using namespace poplar;
 
 /// A scenario of scenarios/ with its garden MDP, product and a one-thread solver; `failure` < 0 keeps the file's.
 struct Solved {
-    sim::Scenario scenario;
-    sim::GardenMdp garden;
+    sim::Garden world;
     planner::Pdfa pdfa;
-    planner::Product product;
-    planner::Objectives objectives;
-    planner::WeightedSolver solver;
+    planner::ProductSolver planned;
 
     Solved(const std::string& file, double failure)
-        : scenario(withFailure(sim::loadScenario(POPLAR_SOURCE_DIR "/scenarios/" + file), failure)),
-          garden(scenario),
-          pdfa(planner::loadPdfa(scenario.preferences)),
-          product(planner::buildProduct(garden.mdp(), pdfa)),
-          objectives(planner::makeObjectives(pdfa)),
-          solver(product, objectives, planner::SolverOptions{.threads = 1}) {}
+        : world(withFailure(sim::loadScenario(POPLAR_SOURCE_DIR "/scenarios/" + file), failure)),
+          pdfa(planner::loadPreferences(world.preferences())),
+          planned(world.mdp(), pdfa, planner::StochasticOrder::weak, planner::SolverOptions{.threads = 1}) {}
 
     static sim::Scenario withFailure(sim::Scenario s, double failure) {
         if (failure >= 0) s.failure = failure;
@@ -43,20 +35,21 @@ struct Solved {
 };
 
 void sizeCounters(benchmark::State& state, const Solved& s) {
-    state.counters["product_states"] = s.product.model.numStates();
-    state.counters["product_transitions"] = static_cast<double>(s.product.model.numTransitions());
-    state.counters["cyclic"] = s.solver.acyclic() ? 0 : 1;
+    state.counters["product_states"] = s.planned.product.model.numStates();
+    state.counters["product_transitions"] = static_cast<double>(s.planned.product.model.numTransitions());
+    state.counters["cyclic"] = s.planned.solver.acyclic() ? 0 : 1;
 }
 
 /// One equal-weight solve; the argument, in thousandths, sets bee.failure (0: the file's).
 void weightedSolve(benchmark::State& state, const std::string& file) {
     const double failure = state.range(0) > 0 ? static_cast<double>(state.range(0)) / 1000.0 : -1.0;
     const Solved s(file, failure);
-    const std::vector<double> equal(s.objectives.size(), 1.0 / static_cast<double>(s.objectives.size()));
+    const std::vector<double> equal(s.planned.objectives.size(),
+                                    1.0 / static_cast<double>(s.planned.objectives.size()));
     planner::WeightedResult r;
-    for (auto _ : state) r = s.solver.solve(equal);
+    for (auto _ : state) r = s.planned.solver.solve(equal);
     sizeCounters(state, s);
-    state.counters["failure"] = s.scenario.failure;
+    state.counters["failure"] = s.world.scenario().failure;
     state.counters["sweeps"] = static_cast<double>(r.iterations);
 }
 
@@ -66,7 +59,7 @@ void front(benchmark::State& state, const std::string& file) {
     planner::FrontOptions options;
     options.epsilon = 1e-3;
     planner::Front f;
-    for (auto _ : state) f = planner::computeFront(s.solver, options);
+    for (auto _ : state) f = planner::computeFront(s.planned.solver, options);
     sizeCounters(state, s);
     state.counters["vertices"] = static_cast<double>(f.vertices.size());
     state.counters["solves"] = static_cast<double>(f.solves);

@@ -18,6 +18,7 @@
 #include "poplar/product/orders.h"
 #include "poplar/product/product.h"
 #include "poplar/solve/pareto.h"
+#include "poplar/solve/product_solver.h"
 #include "poplar/solve/solver.h"
 
 namespace {
@@ -53,15 +54,11 @@ struct Problem {
 /// A problem with its product and a one-thread solver.
 struct Solved {
     Problem problem;
-    planner::Product product;
-    planner::Objectives objectives;
-    planner::WeightedSolver solver;
+    planner::ProductSolver planned;
 
     explicit Solved(Model m)
         : problem(m),
-          product(planner::buildProduct(problem.mdp(), *problem.pdfa)),
-          objectives(planner::makeObjectives(*problem.pdfa)),
-          solver(product, objectives, planner::SolverOptions{.threads = 1}) {}
+          planned(problem.mdp(), *problem.pdfa, planner::StochasticOrder::weak, planner::SolverOptions{.threads = 1}) {}
 };
 
 double peakMb() {
@@ -115,29 +112,30 @@ void solverSetup(benchmark::State& state, Model m) {
     const Solved s(m);
     planner::SweepSize size;
     for (auto _ : state) {
-        const planner::WeightedSolver solver(s.product, s.objectives, planner::SolverOptions{.threads = 1});
+        const planner::WeightedSolver solver(s.planned.product, s.planned.objectives,
+                                             planner::SolverOptions{.threads = 1});
         size = solver.sweepSize();
         benchmark::DoNotOptimize(size);
     }
-    sizeCounters(state, s.product);
+    sizeCounters(state, s.planned.product);
     state.counters["core_states"] = static_cast<double>(size.states);
     state.counters["core_rows"] = static_cast<double>(size.rows);
     state.counters["core_entries"] = static_cast<double>(size.entries);
-    state.counters["s_per_M_transitions"] = perMillionTransitions(state, s.product);
+    state.counters["s_per_M_transitions"] = perMillionTransitions(state, s.planned.product);
 }
 
 void weightedSolve(benchmark::State& state, Model m) {
     const Solved s(m);
-    const std::vector<double> equal(s.objectives.size(), 1.0 / double(s.objectives.size()));
-    for (auto _ : state) benchmark::DoNotOptimize(s.solver.solve(equal));
-    sizeCounters(state, s.product);
-    state.counters["s_per_M_transitions"] = perMillionTransitions(state, s.product);
+    const std::vector<double> equal(s.planned.objectives.size(), 1.0 / double(s.planned.objectives.size()));
+    for (auto _ : state) benchmark::DoNotOptimize(s.planned.solver.solve(equal));
+    sizeCounters(state, s.planned.product);
+    state.counters["s_per_M_transitions"] = perMillionTransitions(state, s.planned.product);
 }
 
 void randomPolicies(benchmark::State& state, Model m) {
     const Solved s(m);
-    for (auto _ : state) benchmark::DoNotOptimize(planner::solveRandomWeights(s.solver, 100, 1));
-    sizeCounters(state, s.product);
+    for (auto _ : state) benchmark::DoNotOptimize(planner::solveRandomWeights(s.planned.solver, 100, 1));
+    sizeCounters(state, s.planned.product);
 }
 
 /// The exact front from a fresh solver: its set-up (the reduction) counts. `reduce` off sweeps the whole product.
@@ -145,11 +143,11 @@ void exactFront(benchmark::State& state, Model m, bool reduce) {
     const Solved s(m);
     planner::Front front;
     for (auto _ : state) {
-        const planner::WeightedSolver solver(s.product, s.objectives,
+        const planner::WeightedSolver solver(s.planned.product, s.planned.objectives,
                                              planner::SolverOptions{.threads = 1, .dominanceReduction = reduce});
         front = planner::computeFront(solver);
     }
-    sizeCounters(state, s.product);
+    sizeCounters(state, s.planned.product);
     state.counters["vertices"] = static_cast<double>(front.vertices.size());
     state.counters["free_objectives"] = static_cast<double>(front.freeObjectives.size());
     state.counters["solves"] = static_cast<double>(front.solves);

@@ -11,12 +11,10 @@
 #include "poplar/garden/physics_executor.h"
 #include "poplar/garden/scenario.h"
 #include "poplar/io/preferences.h"
-#include "poplar/product/orders.h"
-#include "poplar/product/product.h"
 #include "poplar/rollout/model_sampler.h"
 #include "poplar/rollout/rollout.h"
 #include "poplar/rollout/rollout_policy.h"
-#include "poplar/solve/solver.h"
+#include "poplar/solve/product_solver.h"
 
 namespace {
 
@@ -27,8 +25,7 @@ struct Planned {
     sim::Scenario scenario;
     sim::GardenMdp garden;
     planner::Pdfa pdfa;
-    planner::Product product;
-    planner::Objectives objectives;
+    planner::ProductSolver planned;
     planner::Policy policy;
     sim::RolloutPolicy rolloutPolicy;
 
@@ -36,12 +33,9 @@ struct Planned {
         : scenario(sim::loadScenario(std::string(POPLAR_SOURCE_DIR) + "/scenarios/" + file)),
           garden(scenario),
           pdfa(planner::loadPreferences(scenario.preferences)),
-          product(planner::buildProduct(garden.mdp(), pdfa)),
-          objectives(planner::makeObjectives(pdfa)),
-          policy(planner::WeightedSolver(product, objectives)
-                     .solve(std::vector<double>(pdfa.numClasses(), 1.0 / pdfa.numClasses()))
-                     .policy),
-          rolloutPolicy(product, policy) {}
+          planned(garden.mdp(), pdfa),
+          policy(planned.solver.solve(std::vector<double>(pdfa.numClasses(), 1.0 / pdfa.numClasses())).policy),
+          rolloutPolicy(planned.product, policy) {}
 };
 
 const Planned& planned(std::int64_t stochastic) {
@@ -68,14 +62,14 @@ void runEngine(benchmark::State& state, const sim::RolloutEngine& engine, const 
 
 void physicsRollouts(benchmark::State& state) {
     const Planned& p = planned(state.range(0));
-    const sim::PhysicsExecutor executor(p.scenario, p.garden, p.product, p.pdfa, p.rolloutPolicy);
-    runEngine(state, executor, p.objectives, 2'000);
+    const sim::PhysicsExecutor executor(p.scenario, p.garden, p.planned.product, p.pdfa, p.rolloutPolicy);
+    runEngine(state, executor, p.planned.objectives, 2'000);
 }
 
 void modelRollouts(benchmark::State& state) {
     const Planned& p = planned(state.range(0));
-    const sim::ModelSampler sampler(p.product, p.rolloutPolicy);
-    runEngine(state, sampler, p.objectives, 1'000'000);
+    const sim::ModelSampler sampler(p.planned.product, p.rolloutPolicy);
+    runEngine(state, sampler, p.planned.objectives, 1'000'000);
 }
 
 BENCHMARK(physicsRollouts)
