@@ -8,8 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
 
 #include "poplar/base/errors.h"
 #include "poplar/garden/garden.h"
@@ -155,9 +157,15 @@ class GardenExpectimax {
         int bx, by;                             // bee
         std::vector<std::array<int, 2>> birds;  // one cell per bird
         int raining, count, battery, q;
-        std::vector<int> key() const {
-            std::vector<int> k{bx, by, raining, count, battery, q};
-            for (const auto& b : birds) k.insert(k.end(), b.begin(), b.end());
+        // One byte per field (short enough for std::string's small-buffer storage: no allocation).
+        std::string key() const {
+            std::string k;
+            const auto put = [&k](int v) {
+                if (v < 0 || v > 255) throw std::logic_error("expectimax: a state field does not fit in a byte");
+                k.push_back(static_cast<char>(v));
+            };
+            for (int v : {bx, by, raining, count, battery, q}) put(v);
+            for (const auto& b : birds) put(b[0]), put(b[1]);
             return k;
         }
     };
@@ -185,7 +193,7 @@ class GardenExpectimax {
     }
 
     Result solve(const State& x) {
-        const std::vector<int> key = x.key();
+        const std::string key = x.key();
         if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
         Result stop;
         stop.classes[classOfQ(x.q)] = 1;
@@ -250,9 +258,10 @@ class GardenExpectimax {
         const std::pair<std::array<int, 2>, double> weather[2] = {
             {{1 - x.raining, 0}, change[x.count]}, {{x.raining, std::min(x.count + 1, last)}, 1 - change[x.count]}};
 
+        const auto birdMoves = flock(x);
         Result out;
         for (const auto& [b, pb] : bee)
-            for (const auto& [birds, pf] : flock(x))
+            for (const auto& [birds, pf] : birdMoves)
                 for (const auto& [wt, pw] : weather) {
                     const double pr = pb * pw * pf;
                     if (pr == 0) continue;
@@ -267,50 +276,61 @@ class GardenExpectimax {
     const sim::Scenario& s_;
     std::vector<double> w_;
     ObjectiveSets sets_;
-    std::map<std::vector<int>, Result> memo_;
+    std::unordered_map<std::string, Result> memo_;
 };
+
+// Every listed policy with positive weights of one scenario file: the optimal weighted value (sum_i w_i V_i from
+// the file), the class distribution, and V as the sums of that distribution over the objectives of the entry's
+// order. Returns how many policies it checked. The expectimax is exhaustive and acyclic: the scale gardens
+// (garden-16, 1.6 M product states) are left to the stored product, against which the implicit one is checked
+// (tests/solve, tests/product); a charger makes the garden cyclic: tests/garden/test_garden_cyclic.cpp checks those
+// against a linear solve and value iteration. The scenario alone decides, before the case (and its MDP) is built.
+std::size_t checkAgainstExpectimax(const std::string& file) {
+    const sim::Scenario scenario = sim::loadScenario(file);
+    if (scenario.width * scenario.height > 100 || !scenario.chargers.empty()) return 0;
+    const RegressionCase c = loadRegressionCase(file, kGardenFormat);
+    REQUIRE(c.hasSection);
+    REQUIRE(c.pdfa.classNames() == std::vector<std::string>{"p1", "p2", "p3", "p4"});
+    std::size_t checked = 0;
+    for (const PolicyExpectation& p : c.expectations.policies) {
+        const std::vector<double> w = p.normalisedWeights();
+        if (std::any_of(w.begin(), w.end(), [](double x) { return x == 0; })) continue;  // tie pass: not here
+        INFO(file << ", weights line " << p.line);
+        const ObjectiveSets sets = objectiveSets(p.order.order);
+        const GardenExpectimax::Result r = GardenExpectimax(scenarioOf(c), w, sets).solveFromStart();
+        REQUIRE(p.outcomes);
+        REQUIRE(p.value);
+        REQUIRE(p.value->entries.size() == sets.size());
+        for (int k = 0; k < 4; ++k) CHECK(p.outcomes->entries[k].value == Approx(r.classes[k]).margin(1e-9));
+        double weighted = 0;
+        for (std::size_t i = 0; i < sets.size(); ++i) {
+            double v = 0;
+            for (int k = 0; k < 4; ++k) v += sets[i][k] ? r.classes[k] : 0.0;
+            CHECK(p.value->entries[i].value == Approx(v).margin(1e-9));
+            weighted += w[i] * p.value->entries[i].value;
+        }
+        CHECK(weighted == Approx(r.value).margin(1e-9));
+        ++checked;
+    }
+    return checked;
+}
+
+// The two-bird garden, the most expensive one, is a test of its own, so that ctest runs it beside the others.
+const char* const kTwoBirds = "garden-two-birds.yaml";
 
 }  // namespace
 
 TEST_CASE("Regression: the shipped expectations agree with an independent expectimax", "[regression]") {
-    // Every scenario file of scenarios/, every listed policy with positive weights: the optimal weighted value
-    // (sum_i w_i V_i from the file), the class distribution, and V as the sums of that distribution over the
-    // objectives of the entry's order.
-    const std::vector<std::string> files = regressionFiles({repositoryPath("scenarios")}, kGardenFormat);
     std::size_t checked = 0;
-    for (const std::string& file : files) {
-        const RegressionCase c = loadRegressionCase(file, kGardenFormat);
-        REQUIRE(c.hasSection);
-        REQUIRE(c.pdfa.classNames() == std::vector<std::string>{"p1", "p2", "p3", "p4"});
-        // The expectimax is exhaustive and acyclic: the scale garden (garden-16, 1.6 M product states) is left to
-        // the stored product, against which the implicit one is checked (tests/solve, tests/product); a charger
-        // makes the garden cyclic: tests/garden/test_garden_cyclic.cpp checks those against a linear solve and
-        // value iteration.
-        if (scenarioOf(c).width * scenarioOf(c).height > 100 || !scenarioOf(c).chargers.empty()) continue;
-        for (const PolicyExpectation& p : c.expectations.policies) {
-            const std::vector<double> w = p.normalisedWeights();
-            if (std::any_of(w.begin(), w.end(), [](double x) { return x == 0; })) continue;  // tie pass: not here
-            INFO(file << ", weights line " << p.line);
-            const ObjectiveSets sets = objectiveSets(p.order.order);
-            const GardenExpectimax::Result r = GardenExpectimax(scenarioOf(c), w, sets).solveFromStart();
-            REQUIRE(p.outcomes);
-            REQUIRE(p.value);
-            REQUIRE(p.value->entries.size() == sets.size());
-            for (int k = 0; k < 4; ++k) CHECK(p.outcomes->entries[k].value == Approx(r.classes[k]).margin(1e-9));
-            double weighted = 0;
-            for (std::size_t i = 0; i < sets.size(); ++i) {
-                double v = 0;
-                for (int k = 0; k < 4; ++k) v += sets[i][k] ? r.classes[k] : 0.0;
-                CHECK(p.value->entries[i].value == Approx(v).margin(1e-9));
-                weighted += w[i] * p.value->entries[i].value;
-            }
-            CHECK(weighted == Approx(r.value).margin(1e-9));
-            ++checked;
-        }
-    }
+    for (const std::string& file : regressionFiles({repositoryPath("scenarios")}, kGardenFormat))
+        if (fs::path(file).filename() != kTwoBirds) checked += checkAgainstExpectimax(file);
     // garden 4 (one strong, one weak-star), garden-stochastic, -windy, -mismatch 1 each, garden-tiny 1,
-    // garden-large 3, garden-bird-flower 2, garden-two-birds 2, garden-hedge 2, garden-ltlf 1.
-    CHECK(checked == 18);
+    // garden-large 3, garden-bird-flower 2, garden-hedge 2, garden-ltlf 1.
+    CHECK(checked == 16);
+}
+
+TEST_CASE("Regression: the two-bird garden's expectations agree with an independent expectimax", "[regression]") {
+    CHECK(checkAgainstExpectimax(repositoryPath("scenarios/") + kTwoBirds) == 2);
 }
 
 TEST_CASE("Regression: the folder scenarios/ holds the required scenarios and skips the PDFA and the preferences",
