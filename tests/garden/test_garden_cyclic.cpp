@@ -134,11 +134,13 @@ TEST_CASE("a small charging garden: interval iteration against a linear solve an
     for (std::size_t i = 0; i < mean.size(); ++i) CHECK(mixture.value[i] >= mean[i] - 1e-9);
 }
 
-TEST_CASE("the cyclic scenarios: interval iteration against a linear solve and value iteration", "[cyclic]") {
-    for (const char* file : {"scenarios/garden-charger.yaml", "scenarios/garden-world.yaml"}) {
-        const PlannedGarden g(repositoryScenario(file));
-        checkAgainstIndependentSolves(g);
-    }
+// One test per scenario, so that ctest runs them side by side.
+TEST_CASE("garden-charger: interval iteration against a linear solve and value iteration", "[cyclic]") {
+    checkAgainstIndependentSolves(PlannedGarden(repositoryScenario("scenarios/garden-charger.yaml")));
+}
+
+TEST_CASE("garden-world: interval iteration against a linear solve and value iteration", "[cyclic]") {
+    checkAgainstIndependentSolves(PlannedGarden(repositoryScenario("scenarios/garden-world.yaml")));
 }
 
 TEST_CASE("chargers without failures violate Assumption 1: the error names states and bee.failure", "[cyclic]") {
