@@ -110,14 +110,15 @@ bad "no model: give a scenario file, or --tra and --lab with --pdfa" plan --tra 
 bad "--tra/--lab need --pdfa" plan --tra "$prism/small.tra" --lab "$prism/small.lab" "$out"
 bad "preferences: the scenario names no preference automaton; add the key or give --pdfa" plan "$nopref" "$out"
 # Memory: the garden MDP is counted before it is allocated and refused above --max-memory (MiB); the same for the
-# product's index. Without sanitizers (which reserve terabytes of address space), the case: a 64x64 garden
+# product's index, and for the index of the garden generated on demand (plan's default). Without sanitizers (which reserve terabytes of address space), the case: a 64x64 garden
 # with battery 44 under a 3 GB address-space limit is refused with exit 2 instead of std::bad_alloc (the stored
 # product's index; the implicit product, which --product auto takes, plans it within the limit).
-bad "garden.yaml:5: garden: the garden MDP would have 10460 states" plan "$garden" --max-memory 1 "$out"
+bad "garden.yaml:5: garden: the garden MDP would have 10460 states" plan "$garden" --product stored --max-memory 1 "$out"
 bad "garden.yaml:5: garden: the garden MDP would have 10460 states" validate "$garden" --max-memory 1 "$out"
 bad "--max-memory: Value 0 not in range" plan "$garden" --max-memory 0 "$out"
+big=$(variant big 's/^  width: 5/  width: 64/; s/^  height: 4/  height: 64/; s/battery: 12/battery: 44/; s/^  region: .*/  region: [[2, 0], [3, 0], [2, 1], [3, 1]]/')
+bad "big.yaml:5: garden: indexing the garden's 7372800 abstract states needs up to" plan "$big" --max-memory 10 "$out"
 if [ "$sanitized" != sanitized ]; then
-    big=$(variant big 's/^  width: 5/  width: 64/; s/^  height: 4/  height: 64/; s/battery: 12/battery: 44/; s/^  region: .*/  region: [[2, 0], [3, 0], [2, 1], [3, 1]]/')
     real_poplar=$poplar
     poplar="$inputs/limited-poplar"
     printf '#!/usr/bin/env bash\nulimit -v 3000000\nexec "%s" "$@"\n' "$real_poplar" >"$poplar"

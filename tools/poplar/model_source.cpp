@@ -25,6 +25,11 @@ void addModelOptions(CLI::App& cmd, ModelOptions& options) {
     addPrefOptions(cmd, options.prefs);
 }
 
+const planner::LabeledMdp& LoadedModel::mdp() const {
+    POPLAR_ASSERT(stored(), "LoadedModel::mdp of a garden whose rows are generated");
+    return garden ? garden->mdp() : *imported;
+}
+
 std::string LoadedModel::name() const {
     if (scenario) return scenario->name;
     return "model";
@@ -40,7 +45,29 @@ void limitProduct(const LoadedModel& model, planner::ProductOptions& options) {
     options.source = model.where();
 }
 
-LoadedModel loadModel(const ModelOptions& o, const EarlyCheck& check) {
+namespace {
+
+// The wall-clock seconds that build() takes.
+template <class Build>
+double timed(Build&& build) {
+    const auto start = std::chrono::steady_clock::now();
+    build();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Builds the scenario's garden MDP, stored or generated, and times it.
+void buildGarden(LoadedModel& m, GardenModel how) {
+    m.mdpSeconds = timed([&] {
+        if (how == GardenModel::generated && sim::GardenRows::supports(*m.scenario))
+            m.gardenRows = std::make_unique<sim::GardenRows>(*m.scenario, m.memoryBudget);
+        else
+            m.garden = std::make_unique<sim::GardenMdp>(*m.scenario, m.memoryBudget);
+    });
+}
+
+}  // namespace
+
+LoadedModel loadModel(const ModelOptions& o, const EarlyCheck& check, GardenModel garden) {
     LoadedModel m;
     if (!o.scenario.empty()) {
         if (!o.tra.empty() || !o.lab.empty() || !o.sta.empty())
@@ -59,13 +86,19 @@ LoadedModel loadModel(const ModelOptions& o, const EarlyCheck& check) {
     if (check) check(m);
     m.memoryBudget = base::memoryBudget(o.maxMemoryMiB);
     m.traFile = o.tra;
-    const auto start = std::chrono::steady_clock::now();
-    if (m.scenario)
-        m.garden = std::make_unique<sim::GardenMdp>(*m.scenario, m.memoryBudget);
-    else
-        m.imported = std::make_unique<planner::LabeledMdp>(planner::importPrism(o.tra, o.lab, o.sta));
-    m.mdpSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (m.scenario) {
+        buildGarden(m, garden);
+    } else {
+        m.mdpSeconds = timed(
+            [&] { m.imported = std::make_unique<planner::LabeledMdp>(planner::importPrism(o.tra, o.lab, o.sta)); });
+    }
     return m;
+}
+
+void storeGarden(LoadedModel& model) {
+    if (model.stored()) return;
+    model.gardenRows.reset();
+    buildGarden(model, GardenModel::stored);
 }
 
 std::unique_ptr<sim::EngineFactory> engineFactory(const LoadedModel& model, const sim::ExecutorOptions& physics) {

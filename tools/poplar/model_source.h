@@ -12,8 +12,10 @@
 #include "poplar/base/errors.h"
 #include "poplar/garden/garden_engines.h"
 #include "poplar/garden/garden_mdp.h"
+#include "poplar/garden/garden_rows.h"
 #include "poplar/garden/scenario.h"
 #include "poplar/model/labeled_mdp.h"
+#include "poplar/model/mdp_rows.h"
 #include "poplar/product/product.h"
 #include "poplar/rollout/engine_factory.h"
 #include "pref_options.h"
@@ -31,17 +33,22 @@ struct ModelOptions {
 /// a subcommand.
 void addModelOptions(CLI::App& cmd, ModelOptions& options);
 
-/// A loaded model: the labeled MDP, its PDFA, and for scenarios the scenario and its garden MDP.
+/// A loaded model: the labeled MDP, its PDFA, and for scenarios the scenario and its garden MDP, stored or (for
+/// `plan` on the implicit product) generated on demand.
 struct LoadedModel {
     std::optional<sim::Scenario> scenario;
     std::unique_ptr<sim::GardenMdp> garden;
+    std::unique_ptr<sim::GardenRows> gardenRows;  ///< instead of `garden` when loaded with GardenModel::generated
     std::unique_ptr<planner::LabeledMdp> imported;
     std::unique_ptr<planner::Pdfa> pdfa;
     double mdpSeconds = 0;
     std::uint64_t memoryBudget = UINT64_MAX;  ///< bytes the MDP and the product's index may take
     std::string traFile;                      ///< the .tra file of an imported model
 
-    const planner::LabeledMdp& mdp() const { return garden ? garden->mdp() : *imported; }
+    /// The stored MDP (not available when the garden's rows are generated).
+    const planner::LabeledMdp& mdp() const;
+    /// Whether the MDP is stored (mdp() is available).
+    bool stored() const { return !gardenRows; }
     /// A short name for messages and file names.
     std::string name() const;
     /// The file (and line) the model comes from, for messages about its size.
@@ -55,9 +62,17 @@ void limitProduct(const LoadedModel& model, planner::ProductOptions& options);
 /// (mdp() is not available): the output folder, option values that depend on the PDFA.
 using EarlyCheck = std::function<void(const LoadedModel&)>;
 
-/// Loads per the options: reads the scenario and the PDFA, runs `check` on them, then builds the garden MDP or
-/// imports the PRISM files. Throws InputError for a missing or conflicting source.
-LoadedModel loadModel(const ModelOptions& options, const EarlyCheck& check = {});
+/// How a scenario's garden MDP is made: stored (GardenMdp), or generated on demand (GardenRows) when the garden
+/// is acyclic, and stored otherwise.
+enum class GardenModel { stored, generated };
+
+/// Loads per the options: reads the scenario and the PDFA, runs `check` on them, then builds the garden MDP (as
+/// `garden` says) or imports the PRISM files. Throws InputError for a missing or conflicting source.
+LoadedModel loadModel(const ModelOptions& options, const EarlyCheck& check = {},
+                      GardenModel garden = GardenModel::stored);
+
+/// Replaces a generated garden MDP by the stored one (when its product needs storing after all).
+void storeGarden(LoadedModel& model);
 
 /// The model's rollout engines, made by name: for a scenario the garden's ("physics", with `physics` options, and
 /// "model"), for PRISM files "model" only. The factory refers to the model, which must outlive it.

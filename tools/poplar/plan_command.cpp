@@ -75,16 +75,27 @@ void writePlot(const std::filesystem::path& file, const planner::Plan& plan, con
 }
 
 void run(const PlanCommandOptions& o, const GlobalOptions& global) {
-    LoadedModel model = loadModel(o.model, [&](const LoadedModel& m) {  // bad options fail before the work
-        checkPlanOptions(o.plan, m);
-        checkOutputDir(outputDir(o.out, m.name()));
-        if (!o.plot.empty()) probeWritableFolder(std::filesystem::path(o.plot).parent_path());
-    });
+    // The garden's rows generated on demand unless the stored product is asked for or needed.
+    const bool generated = o.product != "stored" && !o.writePolicies;
+    LoadedModel model = loadModel(
+        o.model,
+        [&](const LoadedModel& m) {  // bad options fail before the work
+            checkPlanOptions(o.plan, m);
+            checkOutputDir(outputDir(o.out, m.name()));
+            if (!o.plot.empty()) probeWritableFolder(std::filesystem::path(o.plot).parent_path());
+        },
+        generated ? GardenModel::generated : GardenModel::stored);
+    if (!model.stored() && !planner::ProductSpace::supports(*model.gardenRows, *model.pdfa) && o.product == "auto")
+        storeGarden(model);  // a PDFA of more than 64 states: the stored product
     const std::filesystem::path dir = outputDir(o.out, model.name());
-    std::printf("MDP: %u states, %zu transitions (built in %.3f s)\n", model.mdp().numStates(),
-                model.mdp().model().numTransitions(), model.mdpSeconds);
+    std::optional<planner::StoredMdpRows> storedRows;
+    if (model.stored()) storedRows.emplace(model.mdp());
+    const planner::MdpRows& rows =
+        model.stored() ? static_cast<const planner::MdpRows&>(*storedRows) : *model.gardenRows;
+    const planner::MdpSize size = *rows.storedSize();
+    std::printf("MDP: %zu states, %zu transitions (%s in %.3f s)\n", size.states, size.transitions,
+                model.stored() ? "built" : "generated on demand, indexed", model.mdpSeconds);
     planner::PlanRequest request = makeRequest(o.plan, model);
-    const planner::StoredMdpRows rows(model.mdp());
     const bool implicit = useImplicit(o, rows, *model.pdfa);
     if (!implicit) announceProduct(model, request.productOptions.maxStates, global.verbose);
     ProgressBar bar("product", global.quiet);

@@ -5,6 +5,7 @@
 /// part only.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,10 @@
 #include "poplar/model/labeled_mdp.h"
 
 namespace poplar::sim {
+
+namespace detail {
+class GardenSpace;
+}
 
 /// Weather: dry for `count` steps (raining = false) or raining for `count` steps.
 struct Weather {
@@ -36,7 +41,8 @@ struct GardenState {
 
 /// The abstract garden MDP with its state encoding (for the simulator to map observed states to MDP states).
 /// States 0..n-1 are the reachable abstract states in breadth-first order from the start state (so the initial
-/// state is 0); state n is the termination state s_bot. Actions are named N, S, E, W, T, stop and, when the
+/// state is 0); state n is the termination state s_bot. GardenRows (garden_rows.h) is the same MDP generated on
+/// demand. Actions are named N, S, E, W, T, stop and, when the
 /// garden has chargers, C. With chargers the MDP has cycles (charging restores the battery).
 class GardenMdp {
   public:
@@ -67,19 +73,11 @@ class GardenMdp {
     static std::string assumptionHint(const Scenario& scenario);
 
   private:
-    // The encoding is initialised before mdp_, which build() fills in. A state's dense key is the mixed-radix
-    // number (bee cell, each bird's index in its region, weather, battery), the bee cell most significant.
-    int width_ = 0, height_ = 0, dryCount_ = 0, rainCount_ = 0, battery_ = 0;
-    std::vector<std::vector<int>> regionIndex_;  // per bird, per cell (x + width * y): index in its region or -1
-    std::vector<std::vector<Cell>> regions_;     // per bird, its region's cells
-    std::vector<GardenState> states_;            // per non-terminal MDP state
-    std::vector<planner::StateId> index_;        // dense key -> state id or kNoState
+    std::shared_ptr<const detail::GardenSpace> space_;  // the states' numbering and rows
+    std::vector<GardenState> states_;                   // per non-terminal MDP state
     planner::LabeledMdp mdp_;
 
     planner::LabeledMdp build(const Scenario& scenario, std::uint64_t maxBytes);
-    std::uint64_t key(const GardenState& s) const;  // s must be in range (see inRange)
-    GardenState decode(std::uint64_t key) const;
-    bool inRange(const GardenState& s) const;
 };
 
 }  // namespace poplar::sim
