@@ -15,6 +15,10 @@ function(poplar_module name)
     add_library(poplar::${name} ALIAS poplar_${name})
     target_include_directories(poplar_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
     target_link_libraries(poplar_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+    # Position-independent, as the drawing module (a shared library, tools/drawing) links the libraries in; the
+    # code stays as fast as the executables' (no calls through the PLT within a library).
+    set_target_properties(poplar_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(poplar_${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
     set_property(GLOBAL APPEND PROPERTY POPLAR_MODULES ${name})
     set_property(GLOBAL PROPERTY POPLAR_MODULE_${name}_DIR ${CMAKE_CURRENT_SOURCE_DIR})
     set_property(GLOBAL PROPERTY POPLAR_MODULE_${name}_PUBLIC ${ARG_PUBLIC_DEPS})

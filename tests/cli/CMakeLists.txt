@@ -16,3 +16,9 @@ set_tests_properties("cli: plan table" PROPERTIES LABELS cli TIMEOUT 300)
 # The CLI's own parsing functions.
 poplar_test(cli SOURCES test_number_list.cpp ${PROJECT_SOURCE_DIR}/tools/poplar/number_list.cpp DEPS poplar::base)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tools/poplar)
+
+# The drawing module: no OpenCV in poplar's libraries, the drawing commands' files, the error without the module
+# (drawing_module.sh; docs/architecture.md).
+add_test(NAME "cli: drawing module" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drawing_module.sh $<TARGET_FILE:poplar>
+                                            $<TARGET_FILE:poplar_drawing> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: drawing module" PROPERTIES LABELS cli TIMEOUT 300)

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "command.h"
+#include "drawing.h"
 #include "model_source.h"
 #include "output_dir.h"
 #include "plan_options.h"
@@ -14,7 +15,6 @@
 #include "poplar/base/errors.h"
 #include "poplar/io/policy_io.h"
 #include "poplar/model/mdp_rows.h"
-#include "poplar/plot/front_plot.h"
 #include "product_estimate.h"
 #include "progress_bar.h"
 
@@ -64,25 +64,25 @@ void writePolicies(const std::filesystem::path& dir, const planner::Plan& plan, 
 
 // The front vertices, random-weight and given-weight policies over the non-constant objectives; the first
 // --weights policy highlighted.
-void writePlot(const std::filesystem::path& file, const planner::Plan& plan, const std::string& name) {
-    plot::FrontPlotInput input{
-        &plan.objectives, plan.front ? &*plan.front : nullptr,
-        &plan.weighted,   &plan.random,
-        std::nullopt,     name + ", " + toString(plan.objectives.order) + " order: Pareto front and planned policies"};
-    if (!plan.weighted.empty()) input.highlightWeighted = 0;
-    draw::writePng(file, plot::drawScatterMatrix(plot::frontScatterMatrix(input)));
+void writePlot(const Drawing& drawing, const std::filesystem::path& file, const planner::Plan& plan,
+               const std::string& name) {
+    drawing.writeFrontPlot(file, plan,
+                           name + ", " + toString(plan.objectives.order) + " order: Pareto front and planned policies");
     std::printf("wrote %s\n", file.string().c_str());
 }
 
 void run(const PlanCommandOptions& o, const GlobalOptions& global) {
     // The garden's rows generated on demand unless the stored product is asked for or needed.
     const bool generated = o.product != "stored" && !o.writePolicies;
+    DrawingModule drawing;
     LoadedModel model = loadModel(
         o.model,
         [&](const LoadedModel& m) {  // bad options fail before the work
             checkPlanOptions(o.plan, m);
             checkOutputDir(outputDir(o.out, m.name()));
-            if (!o.plot.empty()) probeWritableFolder(std::filesystem::path(o.plot).parent_path());
+            if (o.plot.empty()) return;
+            probeWritableFolder(std::filesystem::path(o.plot).parent_path());
+            drawing.get();  // and so does a missing drawing module
         },
         generated ? GardenModel::generated : GardenModel::stored);
     if (!model.stored() && !planner::ProductSpace::supports(*model.gardenRows, *model.pdfa) && o.product == "auto")
@@ -115,7 +115,7 @@ void run(const PlanCommandOptions& o, const GlobalOptions& global) {
     base::writeFileAtomically(dir / "plan.json", planner::planToJson(plan, *model.pdfa, request).dump(2) + "\n");
     if (o.writePolicies) writePolicies(dir, plan, model);
     std::printf("\nwrote %s\n", (dir / "plan.json").string().c_str());
-    if (!o.plot.empty()) writePlot(o.plot, plan, model.name());
+    if (!o.plot.empty()) writePlot(drawing.get(), o.plot, plan, model.name());
 }
 
 }  // namespace

@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "command.h"
+#include "drawing.h"
 #include "model_source.h"
 #include "output_dir.h"
 #include "policy_selection.h"
@@ -17,10 +19,6 @@
 #include "poplar/base/format.h"
 #include "poplar/garden/garden_trace.h"
 #include "poplar/garden/physics_executor.h"
-#include "poplar/render/contact_sheet.h"
-#include "poplar/render/frame_renderer.h"
-#include "poplar/render/rollout_movie.h"
-#include "poplar/render/video_writer.h"
 #include "progress_bar.h"
 
 namespace poplar::cli {
@@ -51,21 +49,6 @@ std::pair<int, int> parseSize(const std::string& text) {
     return {width, height};
 }
 
-/// Sends every frame to several sinks (a video and a PNG folder).
-class FanOut final : public render::FrameSink {
-  public:
-    void add(render::FrameSink& sink) { sinks_.push_back(&sink); }
-    void write(const draw::Image& frame) override {
-        for (render::FrameSink* s : sinks_) s->write(frame);
-        ++frames_;
-    }
-    std::size_t frames() const override { return frames_; }
-
-  private:
-    std::vector<render::FrameSink*> sinks_;
-    std::size_t frames_ = 0;
-};
-
 /// Everything a rendering needs besides the rollout index.
 struct Scene {
     const LoadedModel& model;
@@ -74,14 +57,11 @@ struct Scene {
     std::uint64_t seed;
     int width, height;
 
-    render::FrameRenderer renderer(std::uint64_t index) const {
-        render::RenderOptions o;
-        o.width = width;
-        o.height = height;
-        o.classNames = model.pdfa->classNames();
-        o.title = model.name();
-        o.subtitle = policyName() + ", seed " + std::to_string(seed) + ", rollout " + std::to_string(index);
-        return render::FrameRenderer(*model.scenario, o);
+    FrameSetup frame() const { return {&*model.scenario, model.pdfa->classNames(), model.name(), width, height}; }
+
+    /// "weights 1 [0.25, 0.25, 0.25, 0.25], seed 1, rollout 3"
+    std::string subtitle(std::uint64_t index) const {
+        return policyName() + ", seed " + std::to_string(seed) + ", rollout " + std::to_string(index);
     }
 
     sim::ReplayedRollout replay(std::uint64_t index) const {
@@ -128,7 +108,8 @@ double videoFps(const RenderCommandOptions& o, const sim::Scenario& scenario) {
 
 /// --out, or the default file in out/<model name>; refuses a bad extension, size or folder (also --frames')
 /// without side effects.
-Target targetOf(const RenderCommandOptions& o, const LoadedModel& model, std::uint64_t seed, int width, int height) {
+Target targetOf(const RenderCommandOptions& o, const LoadedModel& model, std::uint64_t seed, int width, int height,
+                const Drawing& drawing) {
     if (!o.frames.empty() && o.grid == 0) probeWritableFolder(o.frames);
     if (o.grid == 0 && o.out.empty() && !o.frames.empty()) return {};  // PNG frames only
     Target t;
@@ -146,72 +127,61 @@ Target targetOf(const RenderCommandOptions& o, const LoadedModel& model, std::ui
     if (o.grid > 0 && t.file.extension() != ".png")
         throw base::InputError(base::SourceLocation{t.file.string(), 0, "--out"},
                                "a contact sheet (--grid) is written as .png");
-    if (o.grid == 0)
-        render::VideoWriter::check(t.file, width, height, render::VideoOptions{videoFps(o, *model.scenario), ""});
+    if (o.grid == 0) drawing.checkVideo(t.file, width, height, videoFps(o, *model.scenario));
     return t;
 }
 
-void renderSheet(const Scene& scene, const RenderCommandOptions& o, const Target& target) {
-    std::vector<draw::Image> finals;
-    std::vector<std::string> captions;
+void renderSheet(const Scene& scene, const RenderCommandOptions& o, const Target& target, const Drawing& drawing) {
+    std::vector<sim::ReplayedRollout> replays;
+    SheetJob sheet{scene.frame(), {}, {}, std::min(640, scene.width), target.file};
     for (std::uint64_t i = o.rollout; i < o.rollout + static_cast<std::uint64_t>(o.grid); ++i) {
-        const sim::ReplayedRollout r = scene.replay(i);
-        scene.report(r.record);
-        finals.push_back(scene.renderer(i).draw(sim::gardenTrace(r.trajectory)->poses));
-        captions.push_back("rollout " + std::to_string(i) + ": " + scene.className(r.record));
+        replays.push_back(scene.replay(i));
+        scene.report(replays.back().record);
+        sheet.captions.push_back("rollout " + std::to_string(i) + ": " + scene.className(replays.back().record));
     }
+    for (std::size_t k = 0; k < replays.size(); ++k)
+        sheet.rollouts.push_back({sim::gardenTrace(replays[k].trajectory)->poses, scene.subtitle(o.rollout + k)});
     target.prepare();
-    render::ContactSheetOptions sheet;
-    sheet.tileWidth = std::min(640, scene.width);
-    draw::writePng(target.file, render::contactSheet(finals, captions, sheet));
+    drawing.writeContactSheet(sheet);
     std::printf("wrote %s (%d rollouts)\n", target.file.string().c_str(), o.grid);
 }
 
-void renderMovie(const Scene& scene, const RenderCommandOptions& o, const Target& target) {
+void renderMovie(const Scene& scene, const RenderCommandOptions& o, const Target& target, const Drawing& drawing) {
     const sim::ReplayedRollout r = scene.replay(o.rollout);
     scene.report(r.record);
-    const render::FrameRenderer renderer = scene.renderer(o.rollout);
+    const std::span<const sim::Snapshot> poses = sim::gardenTrace(r.trajectory)->poses;
+    MovieJob job;
+    job.frame = scene.frame();
+    job.rollout = {poses, scene.subtitle(o.rollout)};
+    job.className = scene.className(r.record);
+    job.predicted = scene.selected.outcomes[r.record.finalClass];
+    job.steps = static_cast<int>(r.record.steps);
+    job.details = {job.rollout.subtitle};
+    if (poses.back().failed) job.details.push_back("the last step failed (bee.failure): the run ended there");
+    job.fps = o.fps;
+    job.holdSeconds = o.hold;
     // Snapshots come one per physics step: physics_hz per simulated second plays in real time.
-    const double fps = videoFps(o, *scene.model.scenario);
-    const render::MovieOptions movie{o.fps, o.hold, fps};
-    render::OutcomeCard card{
-        scene.className(r.record),
-        scene.selected.outcomes[r.record.finalClass],
-        static_cast<int>(r.record.steps),
-        {scene.policyName() + ", seed " + std::to_string(scene.seed) + ", rollout " + std::to_string(o.rollout)}};
-    const sim::GardenTrace* trace = sim::gardenTrace(r.trajectory);
-    if (trace && !trace->poses.empty() && trace->poses.back().failed)
-        card.details.push_back("the last step failed (bee.failure): the run ended there");
-
-    FanOut sinks;
-    std::optional<render::PngFolderWriter> folder;
-    if (!o.frames.empty()) sinks.add(folder.emplace(o.frames));
-    std::unique_ptr<render::VideoWriter> video;
-    if (!target.file.empty()) {
-        target.prepare();
-        video = std::make_unique<render::VideoWriter>(target.file, scene.width, scene.height,
-                                                      render::VideoOptions{fps, ""});
-        if (!video->warning().empty()) std::fprintf(stderr, "poplar: warning: %s\n", video->warning().c_str());
-        sinks.add(*video);
-    }
-    const std::size_t frames =
-        render::writeRolloutMovie(renderer, sim::gardenTrace(r.trajectory)->poses, &card, movie, sinks);
-    if (video) {
-        video->close();
-        std::printf("wrote %s (%zu frames at %g fps, %s)\n", video->path().string().c_str(), frames, fps,
-                    video->codec().c_str());
-    }
-    if (folder) std::printf("wrote %zu frames to %s\n", frames, o.frames.c_str());
+    job.videoFps = videoFps(o, *scene.model.scenario);
+    job.video = target.file;
+    job.frames = o.frames;
+    job.warn = [](const std::string& warning) { std::fprintf(stderr, "poplar: warning: %s\n", warning.c_str()); };
+    if (!target.file.empty()) target.prepare();
+    const MovieWritten written = drawing.writeMovie(job);
+    if (!written.video.empty())
+        std::printf("wrote %s (%zu frames at %g fps, %s)\n", written.video.string().c_str(), written.frames,
+                    job.videoFps, written.codec.c_str());
+    if (!o.frames.empty()) std::printf("wrote %zu frames to %s\n", written.frames, o.frames.c_str());
 }
 
 void run(const RenderCommandOptions& o, const GlobalOptions& global) {
     const auto [width, height] = parseSize(o.size);
     const std::uint64_t seed = o.rolloutSeed.value_or(o.selection.plan.seed);
     Target target;
+    DrawingModule drawing;  // loaded while the options are checked: without it, render fails before the work
     const LoadedModel model = loadModel(o.model, [&](const LoadedModel& m) {  // bad options fail before the work
         if (!m.scenario) throw base::InputError("render needs a garden scenario (PRISM models have no garden to draw)");
         checkSelection(o.selection, m, true);
-        target = targetOf(o, m, seed, width, height);
+        target = targetOf(o, m, seed, width, height, drawing.get());
     });
     std::optional<SelectedPolicy> selected;
     {
@@ -224,9 +194,9 @@ void run(const RenderCommandOptions& o, const GlobalOptions& global) {
     std::printf("policy: %s\n", selected->name.c_str());
     const Scene scene{model, *selected, executor, seed, width, height};
     if (o.grid > 0)
-        renderSheet(scene, o, target);
+        renderSheet(scene, o, target, drawing.get());
     else
-        renderMovie(scene, o, target);
+        renderMovie(scene, o, target, drawing.get());
 }
 
 }  // namespace

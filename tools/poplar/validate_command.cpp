@@ -11,15 +11,13 @@
 
 #include "command.h"
 #include "distributed.h"
+#include "drawing.h"
 #include "exit_codes.h"
 #include "model_source.h"
 #include "output_dir.h"
 #include "policy_selection.h"
 #include "poplar/base/errors.h"
-#include "poplar/draw/image.h"
-#include "poplar/plot/bar_chart.h"
 #include "poplar/rollout/threads.h"
-#include "poplar/stats/acceptance_band.h"
 #include "poplar/stats/sample_size.h"
 #include "poplar/validation/report.h"
 #include "poplar/validation/rollout_tally.h"
@@ -97,32 +95,6 @@ std::string slug(const std::string& name) {
     return out;
 }
 
-/// Per class: the predicted probability with the acceptance band of the empirical frequency under the prediction
-/// (at the interval's level), and the empirical frequency with its confidence interval.
-plot::BarChart chartOf(const eval::PolicyValidation& v, const eval::ValidationOptions& options,
-                       const std::string& scenario) {
-    plot::BarChart chart;
-    char title[160];
-    std::snprintf(title, sizeof title, "%s, %s: %s (p = %.3g)", scenario.c_str(), v.prediction.name.c_str(),
-                  eval::toString(v.verdict), v.gof.pValue);
-    chart.title = title;
-    chart.yLabel = "probability of the class";
-    const double n = static_cast<double>(std::max<std::uint64_t>(v.completed, 1));
-    for (const eval::ProportionCheck& c : v.classes) {
-        const eval::CountBand band =
-            eval::binomialAcceptanceBand(v.completed, std::clamp(c.predicted, 0.0, 1.0), options.level);
-        chart.groups.push_back({c.name, c.predicted, c.empirical,
-                                plot::Interval{static_cast<double>(band.lo) / n, static_cast<double>(band.hi) / n},
-                                plot::Interval{c.interval.lower, c.interval.upper}});
-    }
-    char legend[64];
-    std::snprintf(legend, sizeof legend, "empirical (%g %% interval)", 100 * options.level);
-    chart.empiricalLabel = legend;
-    std::snprintf(legend, sizeof legend, "predicted (%g %% band)", 100 * options.level);
-    chart.predictedLabel = legend;
-    return chart;
-}
-
 /// One row per policy with `table` "all" or at most kShownPolicies policies; else the rows of the failed
 /// policies and of the --weights ones (named "weights K" by plannedPolicies), and how many passed unshown.
 void printSummary(const eval::ValidationResult& r, const std::string& table) {
@@ -150,6 +122,7 @@ void run(const ValidateOptions& o, const GlobalOptions& global) {
     const auto outputFolder = [&](const LoadedModel& m) {
         return o.out.empty() ? defaultOutputDir(m.name()) / "validation" : std::filesystem::path(o.out);
     };
+    DrawingModule drawing;
     const LoadedModel model = job.rootFirst([&] {
         return loadModel(o.model, [&](const LoadedModel& m) {  // bad options fail before the work
             if (o.engine == "physics" && !m.scenario)
@@ -157,7 +130,9 @@ void run(const ValidateOptions& o, const GlobalOptions& global) {
                     "--engine physics needs a garden scenario (PRISM models can only use --engine model)");
             checkSelection(o.selection, m, false);
             rolloutCount(o, m.pdfa->numClasses());
-            if (job.isRoot()) checkOutputDir(outputFolder(m));
+            if (!job.isRoot()) return;  // rank 0 writes the reports and charts
+            checkOutputDir(outputFolder(m));
+            drawing.get();  // a missing drawing module fails before the work too
         });
     });
     const std::uint64_t rollouts = rolloutCount(o, model.pdfa->numClasses());
@@ -229,8 +204,8 @@ void run(const ValidateOptions& o, const GlobalOptions& global) {
     eval::writeReports(dir, result, context);
     std::filesystem::create_directories(dir / "charts");
     for (const eval::PolicyValidation& v : result.policies)
-        draw::writePng(dir / "charts" / (slug(v.prediction.name) + ".png"),
-                       plot::drawBarChart(chartOf(v, vo, model.name())));
+        drawing.get().writeValidationChart(dir / "charts" / (slug(v.prediction.name) + ".png"), v, vo.level,
+                                           model.name());
     std::printf("\nwrote %s/report.{json,csv,md} and %zu chart%s in %s/charts\n", dir.string().c_str(),
                 result.policies.size(), result.policies.size() == 1 ? "" : "s", dir.string().c_str());
     if (result.verdict == eval::Verdict::Fail) throw VerdictFailed();
