@@ -53,10 +53,29 @@ planner::Label GardenRows::label(StateId s) const {
 std::uint32_t GardenRows::numChoices(StateId s) const { return s == terminal() ? 0 : space_->numChoices(s); }
 
 planner::StateRows GardenRows::rows(StateId s, planner::RowScratch& scratch) const {
-    scratch.clear();
-    if (s != terminal())
-        space_->forEachRow(
-            s, [&](planner::ActionId a) { scratch.startRow(a); }, [&](StateId t, double p) { scratch.add(t, p); });
+    // The entries are written in place (the arrays only grow), the row offsets appended.
+    scratch.actions.clear();
+    scratch.rowStart.assign(1, 0);
+    if (s == terminal()) return scratch.rows();
+    if (scratch.successors.size() < space_->maxEntries()) {
+        scratch.successors.resize(space_->maxEntries());
+        scratch.probabilities.resize(space_->maxEntries());
+    }
+    StateId* successors = scratch.successors.data();
+    double* probabilities = scratch.probabilities.data();
+    std::size_t n = 0;  // not a StateId, so that the compiler keeps it in a register while writing successors
+    space_->forEachRow(
+        s,
+        [&](planner::ActionId a) {
+            if (!scratch.actions.empty()) scratch.rowStart.push_back(static_cast<std::uint32_t>(n));
+            scratch.actions.push_back(a);
+        },
+        [successors, probabilities, &n](StateId t, double p) {
+            successors[n] = t;
+            probabilities[n] = p;
+            ++n;
+        });
+    scratch.rowStart.push_back(static_cast<std::uint32_t>(n));
     return scratch.rows();
 }
 

@@ -88,9 +88,10 @@ const Scenario& checked(const Scenario& sc) {
 
 StepTables::StepTables(const Scenario& sc, const std::vector<std::vector<int>>& regionIndex)
     : weatherValues_(sc.rainStart.size() + sc.rainStop.size()),
-      batteryLevels_(std::uint64_t(sc.battery) + 1),
+      layer_(weatherValues_ * std::uint64_t(sc.width) * std::uint64_t(sc.height)),
       full_(sc.battery),
       survival_(1.0 - sc.failure) {
+    for (const Bird& bird : sc.birds) layer_ *= bird.region.size();
     const int cells = sc.width * sc.height;
     auto inside = [&](Cell c) { return c.x >= 0 && c.x < sc.width && c.y >= 0 && c.y < sc.height; };
     auto index = [&](Cell c) { return c.x + sc.width * c.y; };
@@ -156,11 +157,10 @@ GardenSpace::GardenSpace(const Scenario& scenario, std::uint64_t maxBytes)
 }
 
 void GardenSpace::discover(const Scenario& sc, std::uint64_t maxBytes) {
-    // The dense index: one slot per (bee cell, each bird's region cell, weather, battery).
-    std::vector<std::uint64_t> factors{std::uint64_t(width_) * height_};
+    // The dense index: one slot per (battery, bee cell, each bird's region cell, weather).
+    std::vector<std::uint64_t> factors{std::uint64_t(battery_) + 1, std::uint64_t(width_) * height_};
     for (const auto& region : regions_) factors.push_back(region.size());
     factors.push_back(std::uint64_t(dryCount_) + rainCount_);
-    factors.push_back(std::uint64_t(battery_) + 1);
     std::uint64_t keys = 1;
     for (std::uint64_t factor : factors) {
         keys *= factor;
@@ -185,33 +185,36 @@ void GardenSpace::discover(const Scenario& sc, std::uint64_t maxBytes) {
     const GardenState start{sc.beeStart, sc.birdStarts(), Weather{false, 0}, sc.battery};
     keys_.push_back(key(start));
     index_[keys_[0]] = 0;
-    for (std::size_t i = 0; i < keys_.size(); ++i)
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+        std::uint32_t entries = 0;
         forEachRowByKey(
             digits(keys_[i]), [&](Action) { ++rows_; },
             [&](std::uint64_t t, double) {
-                ++entries_;
+                ++entries;
                 StateId& slot = index_[t];
                 if (slot == kNoState) {
                     slot = static_cast<StateId>(keys_.size());
                     keys_.push_back(t);
                 }
             },
-            [&](double) { ++entries_; });
+            [&](double) { ++entries; });
+        entries_ += entries;
+        maxEntries_ = std::max(maxEntries_, entries);
+    }
 }
 
 Digits GardenSpace::digits(std::uint64_t k) const {
-    // The key is the mixed-radix number (bee cell, each bird's region index, weather, battery), bee most
-    // significant, with radices (cells, region sizes, weather values, battery levels).
+    // The key is the mixed-radix number (battery, bee cell, each bird's region index, weather), battery most
+    // significant, with radices (battery levels, cells, region sizes, weather values).
     Digits d;
-    d.battery = int(k % std::uint64_t(battery_ + 1));
-    k /= std::uint64_t(battery_ + 1);
     d.weather = int(k % std::uint64_t(dryCount_ + rainCount_));
     k /= std::uint64_t(dryCount_ + rainCount_);
     for (std::size_t b = regions_.size(); b-- > 0;) {
         d.birds[b] = int(k % regions_[b].size());
         k /= regions_[b].size();
     }
-    d.bee = int(k);
+    d.bee = int(k % std::uint64_t(width_ * height_));
+    d.battery = int(k / std::uint64_t(width_ * height_));
     return d;
 }
 
@@ -245,11 +248,11 @@ bool GardenSpace::inRange(const GardenState& s) const {
 }
 
 std::uint64_t GardenSpace::key(const GardenState& s) const {
-    std::uint64_t k = std::uint64_t(s.bee.x + width_ * s.bee.y);
+    std::uint64_t k =
+        std::uint64_t(s.battery) * std::uint64_t(width_ * height_) + std::uint64_t(s.bee.x + width_ * s.bee.y);
     for (std::size_t b = 0; b < regions_.size(); ++b)
         k = k * regions_[b].size() + std::uint64_t(regionIndex_[b][s.birds[b].x + width_ * s.birds[b].y]);
-    k = k * std::uint64_t(dryCount_ + rainCount_) + std::uint64_t(weatherIndex(s.weather, dryCount_));
-    return k * std::uint64_t(battery_ + 1) + std::uint64_t(s.battery);
+    return k * std::uint64_t(dryCount_ + rainCount_) + std::uint64_t(weatherIndex(s.weather, dryCount_));
 }
 
 GardenState GardenSpace::decode(std::uint64_t k) const {

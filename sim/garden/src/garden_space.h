@@ -26,8 +26,9 @@ struct Outcome {
     double probability;
 };
 
-// A state as the digits of its dense key: bee cell (x + width * y), each bird's index in its region, weather
-// index, battery.
+// A state as the digits of its dense key: battery, bee cell (x + width * y), each bird's index in its region,
+// weather index. The battery is the most significant digit, so that the successors of a level's states (one
+// battery level lower) lie in one slice of the index.
 struct Digits {
     int bee = 0;
     std::array<int, kMaxBirds> birds{};
@@ -57,7 +58,7 @@ class StepTables {
             forEachBirds(s, 0, std::uint64_t(b.value), b.probability, [&](std::uint64_t code, double p) {
                 for (const auto& w : weather) {
                     const double q = p * w.probability * survival_;
-                    if (q > 0) emit((code * weatherValues_ + std::uint64_t(w.value)) * batteryLevels_ + battery, q);
+                    if (q > 0) emit(battery * layer_ + code * weatherValues_ + std::uint64_t(w.value), q);
                 }
             });
     }
@@ -74,7 +75,7 @@ class StepTables {
             forEachBirds(s, i + 1, code * radix_[i] + std::uint64_t(o.value), p * o.probability, emit);
     }
 
-    std::uint64_t weatherValues_, batteryLevels_;
+    std::uint64_t weatherValues_, layer_;  // weather values; keys per battery level
     int full_;
     double survival_;                                            // 1 - bee.failure
     std::vector<std::uint64_t> radix_;                           // per bird, its region's size
@@ -102,6 +103,8 @@ class GardenSpace {
     // Counted during discovery: every state's rows and entries (the termination state has none).
     std::uint64_t numRows() const { return rows_; }
     std::uint64_t numEntries() const { return entries_; }
+    // The most entries one state's rows have.
+    std::uint32_t maxEntries() const { return maxEntries_; }
     // N, S, E, W, T, stop and, with chargers, C: the action names by id.
     const std::vector<std::string>& actionNames() const { return actionNames_; }
     // The flower kinds' names.
@@ -155,6 +158,7 @@ class GardenSpace {
     std::vector<planner::StateId> index_;  // dense key -> state id or kNoState
     std::vector<std::uint64_t> keys_;      // per state, its dense key
     std::uint64_t rows_ = 0, entries_ = 0;
+    std::uint32_t maxEntries_ = 0;
 };
 
 }  // namespace poplar::sim::detail
