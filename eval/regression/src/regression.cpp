@@ -219,12 +219,11 @@ Observed observe(const RegressionCase& c, const RegressionOptions& options) {
         request.productOptions.threads = request.solverOptions.threads;
         request.solverOptions.assumptionHint = c.world->assumptionHint();
         // As `poplar plan`: the implicit product unless rollouts need the stored one.
-        const planner::StoredMdpRows rows(c.world->mdp());
         const bool implicit = std::none_of(e.validations.begin(), e.validations.end(),
                                            [&](const ValidationExpectation& v) { return v.order.order == order; }) &&
-                              planner::ProductSpace::supports(rows, c.pdfa);
-        const planner::Plan plan =
-            implicit ? planner::makePlan(rows, c.pdfa, request) : planner::makePlan(c.world->mdp(), c.pdfa, request);
+                              planner::ProductSpace::supports(c.world->rows(), c.pdfa);
+        const planner::Plan plan = implicit ? planner::makePlan(c.world->rows(), c.pdfa, request)
+                                            : planner::makePlan(c.world->mdp(), c.pdfa, request);
 
         o.sizes[static_cast<std::size_t>(ModelSize::MdpStates)] = plan.sizes.mdpStates;
         o.sizes[static_cast<std::size_t>(ModelSize::MdpTransitions)] = plan.sizes.mdpTransitions;

@@ -4,6 +4,7 @@
 /// files (how the regression runner reads them).
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,8 +12,10 @@
 #include "poplar/automata/pdfa.h"
 #include "poplar/garden/garden_engines.h"
 #include "poplar/garden/garden_mdp.h"
+#include "poplar/garden/garden_rows.h"
 #include "poplar/garden/scenario.h"
 #include "poplar/model/labeled_mdp.h"
+#include "poplar/model/mdp_rows.h"
 #include "poplar/product/product.h"
 #include "poplar/product/stochastic_order.h"
 #include "poplar/rollout/rollout.h"
@@ -23,29 +26,35 @@ namespace poplar::sim {
 
 class Garden final : public World {
   public:
-    /// Builds the scenario's abstract MDP (GardenMdp); its physics engines fly the same scenario.
+    /// Reads nothing yet: the scenario's abstract MDP (GardenMdp, with the physics engines that fly the same
+    /// scenario) and its generated rows (GardenRows) are built when first asked for.
     explicit Garden(Scenario scenario);
+    ~Garden() override;
     Garden(const Garden&) = delete;
     Garden& operator=(const Garden&) = delete;
 
     const Scenario& scenario() const { return scenario_; }
-    const GardenMdp& gardenMdp() const { return garden_; }
+    const GardenMdp& gardenMdp() const;
 
     const std::string& name() const override { return scenario_.name; }
-    const planner::LabeledMdp& mdp() const override { return garden_.mdp(); }
+    const planner::LabeledMdp& mdp() const override { return gardenMdp().mdp(); }
+    /// GardenRows for an acyclic garden (no chargers), else the stored MDP's rows.
+    const planner::MdpRows& rows() const override;
     const std::string& preferences() const override { return scenario_.preferences; }
     std::optional<planner::StochasticOrder> order() const override { return scenario_.order; }
     std::string assumptionHint() const override { return GardenMdp::assumptionHint(scenario_); }
-    std::vector<std::string> engineNames() const override { return engines_.engineNames(); }
+    std::vector<std::string> engineNames() const override;
     std::unique_ptr<RolloutEngine> makeEngine(const std::string& name, const planner::Product& product,
-                                              const planner::Pdfa& pdfa, const RolloutPolicy& policy) const override {
-        return engines_.makeEngine(name, product, pdfa, policy);
-    }
+                                              const planner::Pdfa& pdfa, const RolloutPolicy& policy) const override;
 
   private:
+    struct Stored;  // the GardenMdp and its engines
     Scenario scenario_;
-    GardenMdp garden_;
-    GardenEngines engines_;
+    mutable std::once_flag storedOnce_, rowsOnce_;
+    mutable std::unique_ptr<const Stored> stored_;
+    mutable std::unique_ptr<const planner::MdpRows> rows_;
+
+    const Stored& stored() const;
 };
 
 /// Garden scenario files: a top-level `garden` key; read with parseScenario.

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "poplar/model/labeled_mdp.h"
+#include "poplar/model/mdp_rows.h"
 #include "poplar/product/stochastic_order.h"
 #include "poplar/rollout/engine_factory.h"
 
@@ -20,8 +21,12 @@ class World : public EngineFactory {
   public:
     /// The scenario's name (reports, file names).
     virtual const std::string& name() const = 0;
-    /// The abstract model the planner plans on.
+    /// The abstract model the planner plans on, stored (for the stored product and rollouts). A world may build
+    /// it on first use; the call is then safe from several threads.
     virtual const planner::LabeledMdp& mdp() const = 0;
+    /// The same model read state by state, for the implicit product: mdp()'s rows, or rows the world generates
+    /// on demand without storing mdp() (the garden's, when it is acyclic).
+    virtual const planner::MdpRows& rows() const = 0;
     /// The preference (PDFA) file the scenario names, resolved against the scenario's folder; "" when none.
     virtual const std::string& preferences() const = 0;
     /// The stochastic order the scenario asks for (its `order:`), if any.
