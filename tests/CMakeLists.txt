@@ -41,3 +41,10 @@ add_test(NAME "regress: a bad expectation fails with exit code 2"
                  sh $<TARGET_FILE:poplar> ${POPLAR_REGRESS_SCRATCH}-2 ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties("regress: scenarios/" "regress: a perturbed copy fails with exit code 1"
                      "regress: a bad expectation fails with exit code 2" PROPERTIES TIMEOUT 900 LABELS regress)
+# The scale gardens of scenarios/scale/ (garden-32: about 1.5 minutes and 5 GB) are outside the default suite:
+# configure with -DPOPLAR_SLOW_TESTS=ON and run `ctest -L slow`.
+option(POPLAR_SLOW_TESTS "Register the slow regression of the scale gardens (scenarios/scale)" OFF)
+if(POPLAR_SLOW_TESTS)
+    add_test(NAME "regress: scenarios/scale/" COMMAND poplar -q regress ${PROJECT_SOURCE_DIR}/scenarios/scale)
+    set_tests_properties("regress: scenarios/scale/" PROPERTIES TIMEOUT 1800 LABELS "regress;slow")
+endif()
