@@ -27,3 +27,9 @@ target_compile_definitions(bench_prefs PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOUR
 add_executable(bench_cyclic bench_cyclic.cpp)
 target_link_libraries(bench_cyclic PRIVATE poplar::solve poplar::io poplar::garden benchmark::benchmark)
 target_compile_definitions(bench_cyclic PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The implicit product on gardens of growing size: generated MDP rows, exploration, solver set-up, one solve
+# (docs/benchmarks.md, "Scale").
+add_executable(bench_implicit bench_implicit.cpp)
+target_link_libraries(bench_implicit PRIVATE poplar::solve poplar::io poplar::garden benchmark::benchmark)
+target_compile_definitions(bench_implicit PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
