@@ -178,8 +178,21 @@ TEST_CASE("solveEach visits in order and completes only the results asked for", 
             events.push_back(2 * k + 1);
             some[k] = std::move(r);
         });
-    REQUIRE(events.size() == 2 * weights.size());
-    for (std::size_t e = 0; e < events.size(); ++e) CHECK(events[e] == e);
+    // Results are taken in index order, each decided after the one before was taken (the wanted ones may also be
+    // decided earlier, while a wave of results is completed).
+    std::vector<std::size_t> takes;
+    std::size_t lastTake = 0;
+    for (std::size_t e = 0; e < events.size(); ++e) {
+        if (events[e] % 2 == 0) continue;
+        const std::size_t k = events[e] / 2;
+        takes.push_back(k);
+        bool decided = false;
+        for (std::size_t f = lastTake; f < e; ++f) decided |= events[f] == 2 * k;
+        CHECK(decided);
+        lastTake = e;
+    }
+    REQUIRE(takes.size() == weights.size());
+    for (std::size_t k = 0; k < takes.size(); ++k) CHECK(takes[k] == k);
     for (std::size_t k = 0; k < weights.size(); ++k) {
         CHECK(some[k].weights == weights[k]);
         CHECK(some[k].scalarValue == Approx(all[k].scalarValue).margin(1e-12));

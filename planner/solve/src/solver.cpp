@@ -8,6 +8,7 @@
 
 #include "lane_sweep.h"
 #include "poplar/base/errors.h"
+#include "poplar/base/parallel.h"
 #include "poplar/model/structure.h"
 #include "sweep_core.h"
 
@@ -359,23 +360,49 @@ void WeightedSolver::solveEach(const std::vector<std::vector<double>>& weights, 
         return;
     }
     for (const auto& w : weights) POPLAR_ASSERT(w.size() == objectives_.size(), "one weight per objective");
-    std::vector<Swept> swept(numChunks(weights.size()));
-    forEachChunk(weights.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    const std::size_t count = weights.size();
+    std::vector<Swept> swept(numChunks(count));
+    forEachChunk(count, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
         swept[chunk] = sweep(weights, begin, end);
     });
-    for (std::size_t k = 0; k < weights.size(); ++k) {
-        Swept& batch = swept[k / detail::kMaxLanes];
-        const std::size_t lane = k % detail::kMaxLanes;
-        if (decide(k, batch.rootValue[lane])) {
-            if (batch.tie[lane]) resolveTies(batch);  // the batch's other tie lanes too: one sweep serves all
-            take(k, complete(batch, lane, weights[k]));
+    auto rootValue = [&](std::size_t k) { return swept[k / detail::kMaxLanes].rootValue[k % detail::kMaxLanes]; };
+    // A wanted result not completed yet starts a wave: it and the next wanted ones, one per thread, are completed
+    // together; a later one of the wave is wasted when a result taken before it changes its decision.
+    const std::size_t threads = std::max<std::size_t>(1, options_.threads);
+    std::vector<WeightedResult> done(count);
+    std::vector<char> completed(count, 0);
+    for (std::size_t k = 0; k < count; ++k) {
+        if (decide(k, rootValue(k))) {
+            if (!completed[k]) {
+                std::vector<std::size_t> wave{k};
+                for (std::size_t j = k + 1; j < count && wave.size() < threads; ++j)
+                    if (decide(j, rootValue(j))) wave.push_back(j);
+                completeWave(swept, weights, wave, done);
+                for (const std::size_t j : wave) completed[j] = 1;
+            }
+            take(k, std::move(done[k]));
             continue;
         }
         WeightedResult res;
         res.weights = weights[k];
-        res.scalarValue = res.lower = res.upper = batch.rootValue[lane];
+        res.scalarValue = res.lower = res.upper = rootValue(k);
         take(k, std::move(res));
     }
+}
+
+void WeightedSolver::completeWave(std::vector<Swept>& swept, const std::vector<std::vector<double>>& weights,
+                                  const std::vector<std::size_t>& wave, std::vector<WeightedResult>& done) const {
+    // The tie passes first: one sweep per batch serves all its tie lanes.
+    std::vector<std::size_t> ties;
+    for (const std::size_t k : wave)
+        if (swept[k / detail::kMaxLanes].tie[k % detail::kMaxLanes]) ties.push_back(k / detail::kMaxLanes);
+    ties.erase(std::unique(ties.begin(), ties.end()), ties.end());
+    base::forEachRange(ties.size(), ties.size(), options_.threads,
+                       [&](std::size_t j, std::size_t, std::size_t) { resolveTies(swept[ties[j]]); });
+    base::forEachRange(wave.size(), wave.size(), options_.threads, [&](std::size_t j, std::size_t, std::size_t) {
+        const std::size_t k = wave[j];
+        done[k] = complete(swept[k / detail::kMaxLanes], k % detail::kMaxLanes, weights[k]);
+    });
 }
 
 WeightedSolver::Swept WeightedSolver::sweep(const std::vector<std::vector<double>>& weights, std::size_t begin,

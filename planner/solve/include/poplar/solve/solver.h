@@ -89,10 +89,12 @@ class WeightedSolver {
     using TakeFn = std::function<void(std::size_t index, WeightedResult&& result)>;
     /// Solves every weight vector (the sweeps as in solveMany), then visits the results in index order:
     /// decide(k, optimal weighted value at x0) says whether result k needs its value vector, outcomes and
-    /// policy, and take(k, result) receives it before decide(k + 1) is asked, so a decision may depend on the
-    /// results taken before. On acyclic products a result not wanted carries only its weights and scalarValue
-    /// (the rest stays empty), which saves the policy work when the value alone decides; completed results
-    /// equal solve()'s. On cyclic products every result is complete.
+    /// policy, and take(k, result) receives it right after the last decide(k), so a decision may depend on the
+    /// results taken before. decide(k) may also be asked early, before some results of lower index are taken
+    /// (the wanted results are completed a few at a time, one per thread of options.threads); its answer for k
+    /// may turn from true to false as results are taken, never the other way. On acyclic products a result not
+    /// wanted carries only its weights and scalarValue (the rest stays empty), which saves the policy work when
+    /// the value alone decides; completed results equal solve()'s. On cyclic products every result is complete.
     void solveEach(const std::vector<std::vector<double>>& weights, const DecideFn& decide, const TakeFn& take) const;
     bool acyclic() const { return space_ != nullptr || order_.has_value(); }
     /// Per objective, its least and greatest value at x0 over all policies: on acyclic products one backward
@@ -127,6 +129,9 @@ class WeightedSolver {
     Swept sweep(const std::vector<std::vector<double>>& weights, std::size_t begin, std::size_t end) const;
     /// The lexicographic tie pass for every lane of `swept` that still needs it (one sweep for all of them).
     void resolveTies(Swept& swept) const;
+    /// Completes results `wave` (indices into `weights`, whose batches are `swept`) into `done`, on the threads.
+    void completeWave(std::vector<Swept>& swept, const std::vector<std::vector<double>>& weights,
+                      const std::vector<std::size_t>& wave, std::vector<WeightedResult>& done) const;
     /// The result of lane `lane` of `swept`, for weights w: value vector, outcomes and policy.
     WeightedResult complete(const Swept& swept, std::size_t lane, const std::vector<double>& w) const;
     WeightedResult solveCyclic(const std::vector<double>& weights) const;
