@@ -33,3 +33,9 @@ target_compile_definitions(bench_cyclic PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOU
 add_executable(bench_implicit bench_implicit.cpp)
 target_link_libraries(bench_implicit PRIVATE poplar::solve poplar::io poplar::garden benchmark::benchmark)
 target_compile_definitions(bench_implicit PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The exact front on the implicit product of the garden generated on demand, 1 and 2 threads (docs/benchmarks.md,
+# "Scale (issue 17)").
+add_executable(bench_front bench_front.cpp)
+target_link_libraries(bench_front PRIVATE poplar::solve poplar::io poplar::garden benchmark::benchmark)
+target_compile_definitions(bench_front PRIVATE POPLAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

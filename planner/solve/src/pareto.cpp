@@ -258,8 +258,23 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
     Front front;
     front.epsilon = options.epsilon;
 
-    // Constant objectives: the maximum equals the minimum.
-    const std::vector<ObjectiveRange> ranges = solver.objectiveRanges();
+    // Constant objectives: the maximum equals the minimum. The maximisers of the objectives that are not
+    // constant by structure usually show every such objective's range to exceed the tolerance; only otherwise
+    // are the ranges computed (one pass over the whole product).
+    std::vector<std::size_t> open;          // the objectives not constant by structure
+    std::vector<std::vector<double>> unit;  // their unit weights
+    for (std::size_t i = 0; i < n; ++i)
+        if (!solver.structurallyConstant()[i]) open.push_back(i), unit.emplace_back(n, 0.0), unit.back()[i] = 1.0;
+    std::vector<WeightedResult> maximisers = solver.solveMany(unit);
+    front.solves += maximisers.size();
+    std::vector<ObjectiveRange> ranges(  // over the maximisers' values
+        n, {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
+    for (const WeightedResult& r : maximisers)
+        for (std::size_t i = 0; i < n; ++i)
+            ranges[i] = {std::min(ranges[i].min, r.value[i]), std::max(ranges[i].max, r.value[i])};
+    bool shown = !maximisers.empty();
+    for (const std::size_t i : open) shown = shown && ranges[i].max - ranges[i].min > options.constantTolerance;
+    if (!shown) ranges = solver.objectiveRanges();
     for (std::size_t i = 0; i < n; ++i) {
         if (ranges[i].max - ranges[i].min <= options.constantTolerance) {
             front.constantObjectives.push_back(i);
@@ -287,8 +302,8 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
     std::vector<WeightedResult> found;  // one per point of the linear support, same order
     std::vector<double> first(d, 0.0);
     first[0] = 1.0;
-    found.push_back(solver.solve(fullWeights(first)));
-    ++front.solves;
+    found.push_back(std::move(
+        maximisers[std::size_t(std::find(open.begin(), open.end(), front.freeObjectives[0]) - open.begin())]));
     SolveCache cache;
     cache.insert(first, found[0].scalarValue);
     LinearSupport ls(d, project(found[0].value, front.freeObjectives));

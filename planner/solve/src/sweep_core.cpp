@@ -269,7 +269,18 @@ std::vector<double> forwardOutcomes(const SweepCore& core, const std::vector<std
     std::vector<double> outcomes(core.numClasses, 0.0);
     std::vector<double> mass(core.root + 1, 0.0);
     mass[core.root] = 1.0;
+    // The chosen rows lie anywhere in the core's arrays: their offsets are fetched kAhead states early and their
+    // entries kAhead / 2 states early, so that the loads overlap.
+    constexpr std::size_t kAhead = 16;
     for (std::size_t i = core.root + 1; i-- > 0;) {  // successors have smaller indices
+        if (i >= kAhead) {
+            const std::uint32_t ahead = coreChoice[i - kAhead], half = coreChoice[i - kAhead / 2];
+            __builtin_prefetch(&core.entryStart[ahead]);
+            __builtin_prefetch(&core.massStart[ahead]);
+            __builtin_prefetch(&core.column[core.entryStart[half]]);
+            __builtin_prefetch(&core.prob[core.entryStart[half]]);
+            __builtin_prefetch(&core.mass[core.massStart[half]]);
+        }
         const double mi = mass[i];
         if (mi == 0.0) continue;
         const std::uint32_t r = coreChoice[i];
