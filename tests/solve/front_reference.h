@@ -98,4 +98,22 @@ inline std::size_t checkFrontVertices(const planner::Front& front, const std::ve
     return reference.size();
 }
 
+/// Checks that two fronts are bit for bit the same: vertices (values, outcomes, weights, the chosen row of every
+/// state with rows), gap and solves.
+template <class IsGoal>
+void checkSameFront(const planner::Front& a, const planner::Front& b, planner::StateId states, IsGoal isGoal) {
+    CHECK(a.gap == b.gap);
+    CHECK(a.solves == b.solves);
+    CHECK(a.freeObjectives == b.freeObjectives);
+    CHECK(a.constantValues == b.constantValues);
+    REQUIRE(a.vertices.size() == b.vertices.size());
+    for (std::size_t k = 0; k < a.vertices.size(); ++k) {
+        CHECK(a.vertices[k].value == b.vertices[k].value);
+        CHECK(a.vertices[k].outcomes == b.vertices[k].outcomes);
+        CHECK(a.vertices[k].weights == b.vertices[k].weights);
+        for (planner::StateId x = 0; x < states; ++x)
+            if (!isGoal(x)) CHECK(a.vertices[k].policy.chosenRow(x) == b.vertices[k].policy.chosenRow(x));
+    }
+}
+
 }  // namespace poplar::test

@@ -62,6 +62,26 @@ TEST_CASE("exact front equals the brute-force Pareto vertices on random models",
     CHECK(nontrivial >= 10);  // the instances exercise real fronts
 }
 
+TEST_CASE("exact fronts on 2 threads: the brute-force vertices, bit-identical to 1 thread", "[front]") {
+    SolverOptions two;
+    two.threads = 2;
+    FrontOptions exact;
+    exact.epsilon = 1e-12;
+    for (std::uint64_t seed = 0; seed < 30; ++seed) {
+        base::CounterRng rng(seed, 2);
+        const std::size_t classes = 3 + rng.below(2);
+        Product p = test::randomProduct(4 + rng.below(3), classes, false, rng);
+        Objectives o = test::makeObjectives(test::randomOrder(classes, rng));
+        INFO("seed " << seed);
+        std::vector<std::vector<double>> brute;
+        for (const auto& d : test::bruteForceOutcomes(p)) brute.push_back(o.valueOf(d));
+        const Front front = computeFront(WeightedSolver(p, o, two), exact);
+        test::checkFrontVertices(front, test::distinct(brute));
+        test::checkSameFront(front, computeFront(WeightedSolver(p, o), exact), p.model.numStates(),
+                             [&](StateId x) { return p.isGoal(x); });
+    }
+}
+
 TEST_CASE("a target above the front is refused", "[front]") {
     base::CounterRng rng(7, 0);
     Product p = test::randomProduct(5, 3, false, rng);

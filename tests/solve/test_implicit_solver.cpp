@@ -151,7 +151,7 @@ TEST_CASE("implicit solver: fronts are the brute-force Pareto vertices on small 
     CHECK(checked >= 10);
 }
 
-TEST_CASE("implicit solver: bit-identical for 1 and 2 threads", "[implicit]") {
+TEST_CASE("implicit solver: bit-identical for 1 and 2 threads (solves, fronts, ranges)", "[implicit]") {
     for (std::uint64_t seed = 0; seed < 5; ++seed) {
         base::CounterRng rng(seed, 34), again(seed, 34);
         Both one(test::randomLayeredMdp(10, 60, rng), test::randomPdfa(rng), {}, 1);
@@ -164,6 +164,10 @@ TEST_CASE("implicit solver: bit-identical for 1 and 2 threads", "[implicit]") {
             for (StateId x = 0; x < one.space.numStates(); ++x)
                 if (!one.space.isGoal(x)) CHECK(a[k].policy.chosenRow(x) == b[k].policy.chosenRow(x));
         }
+        FrontOptions exact;
+        exact.epsilon = 1e-9;
+        test::checkSameFront(computeFront(one.implicitSolver, exact), computeFront(two.implicitSolver, exact),
+                             one.space.numStates(), [&](StateId x) { return one.space.isGoal(x); });
         const auto ra = one.implicitSolver.objectiveRanges(), rb = two.implicitSolver.objectiveRanges();
         for (std::size_t i = 0; i < ra.size(); ++i) CHECK((ra[i].min == rb[i].min && ra[i].max == rb[i].max));
     }
