@@ -33,10 +33,6 @@ std::string repositoryPath(const std::string& relative) { return std::string(POP
 /// The shipped scenarios are gardens.
 const sim::WorldFormat kGardenFormat = sim::gardenFormat();
 
-const sim::Scenario& scenarioOf(const RegressionCase& c) {
-    return dynamic_cast<const sim::Garden&>(*c.world).scenario();
-}
-
 std::string readFile(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream text;
@@ -297,7 +293,7 @@ std::size_t checkAgainstExpectimax(const std::string& file) {
         if (std::any_of(w.begin(), w.end(), [](double x) { return x == 0; })) continue;  // tie pass: not here
         INFO(file << ", weights line " << p.line);
         const ObjectiveSets sets = objectiveSets(p.order.order);
-        const GardenExpectimax::Result r = GardenExpectimax(scenarioOf(c), w, sets).solveFromStart();
+        const GardenExpectimax::Result r = GardenExpectimax(scenario, w, sets).solveFromStart();
         REQUIRE(p.outcomes);
         REQUIRE(p.value);
         REQUIRE(p.value->entries.size() == sets.size());
