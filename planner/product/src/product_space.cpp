@@ -135,7 +135,10 @@ void ProductSpace::number(const ProductOptions& options) {
     initial_ = index(s0, step(pdfa_->initial(), s0));
 }
 
-void ProductSpace::successors(const StateRows& rows, std::uint32_t q, std::vector<StateId>& out) const {
+// index's popcount is a libgcc call on baseline x86-64: the loop is also compiled with the popcnt instruction,
+// chosen at load time when the processor has it.
+[[gnu::target_clones("popcnt", "default")]] void ProductSpace::successors(const StateRows& rows, std::uint32_t q,
+                                                                          std::vector<StateId>& out) const {
     const std::uint32_t begin = rows.rowStart.front(), end = rows.rowStart.back();
     out.resize(end - begin);
     for (std::uint32_t e = begin; e < end; ++e) {
