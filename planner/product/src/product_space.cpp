@@ -38,7 +38,7 @@ bool ProductSpace::supports(const MdpRows& mdp, const Pdfa& pdfa) {
 }
 
 ProductSpace::ProductSpace(const MdpRows& mdp, const Pdfa& pdfa, const ProductOptions& options)
-    : mdp_(&mdp), pdfa_(&pdfa), levels_(mdp.levels()) {
+    : mdp_(&mdp), pdfa_(&pdfa), levels_(mdp.levels()), terminal_(mdp.terminal()) {
     POPLAR_ASSERT(supports(mdp, pdfa), "the implicit product needs an acyclic MDP and at most 64 PDFA states");
     const std::uint64_t n = mdp.numStates();
     checkBudget(options, n * kBytesPerMdpState, "exploring the product of " + std::to_string(n) + " MDP states");
@@ -80,7 +80,7 @@ void ProductSpace::explore(const ProductOptions& options) {
                 localTransitions += pairs * r.numEntries();
                 for (std::uint32_t e = r.rowStart.front(); e < r.rowStart.back(); ++e) {
                     const StateId t = r.successors[e];
-                    const std::uint64_t reached = t == mdp_->terminal() ? m : image(*pdfa_, m, symbol_[t]);
+                    const std::uint64_t reached = t == terminal_ ? m : image(*pdfa_, m, symbol_[t]);
                     std::atomic_ref<std::uint64_t> target(mask_[t]);
                     if ((target.load(std::memory_order_relaxed) & reached) != reached)
                         target.fetch_or(reached, std::memory_order_relaxed);
@@ -120,7 +120,7 @@ void ProductSpace::number(const ProductOptions& options) {
         for (std::size_t pos = levels_->start[level]; pos < levels_->start[level + 1]; ++pos) {
             const StateId s = levels_->state(pos);
             first_[s] = numStates();
-            if (mask_[s] != 0 && s != mdp_->terminal() && !pdfa_->inAlphabet(symbol_[s]))
+            if (mask_[s] != 0 && s != terminal_ && !pdfa_->inAlphabet(symbol_[s]))
                 throw detail::labelOutsideAlphabet(*pdfa_, mdp_->stateName(s), mdp_->label(s), mdp_->propositions());
             const std::uint32_t choices = mask_[s] ? mdp_->numChoices(s) : 0;
             for (std::uint64_t m = mask_[s]; m != 0; m &= m - 1) {

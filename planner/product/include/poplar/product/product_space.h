@@ -49,7 +49,7 @@ class ProductSpace {
 
     StateId mdpState(StateId x) const { return mdpState_[x]; }
     std::uint32_t pdfaState(StateId x) const { return pdfaState_[x]; }
-    bool isGoal(StateId x) const { return mdpState_[x] == mdp_->terminal(); }
+    bool isGoal(StateId x) const { return mdpState_[x] == terminal_; }
     /// The class of goal state x.
     std::uint32_t goalClass(StateId x) const { return pdfa_->classOf(pdfaState_[x]); }
     /// Product state x owns the product rows [groupStart[x], groupStart[x + 1]), one per row of its MDP state.
@@ -62,9 +62,7 @@ class ProductSpace {
         return first_[s] + static_cast<StateId>(__builtin_popcountll(mask_[s] & ((std::uint64_t{1} << q) - 1)));
     }
     /// The PDFA state after entering s from q: delta(q, L(s)), and q itself at the termination state.
-    std::uint32_t step(std::uint32_t q, StateId s) const {
-        return s == mdp_->terminal() ? q : pdfa_->next(q, symbol_[s]);
-    }
+    std::uint32_t step(std::uint32_t q, StateId s) const { return s == terminal_ ? q : pdfa_->next(q, symbol_[s]); }
     /// The MDP's levels; product level l holds the product states of the MDP states of level l.
     const Levels& levels() const { return *levels_; }
     StateRange levelRange(std::size_t level) const { return levelRange_[level]; }
@@ -93,6 +91,7 @@ class ProductSpace {
     const MdpRows* mdp_;
     const Pdfa* pdfa_;
     const Levels* levels_;
+    StateId terminal_;                   // the MDP's termination state (MdpRows::terminal is virtual)
     std::vector<std::uint32_t> symbol_;  // per MDP state: its label over the PDFA's propositions
     std::vector<std::uint64_t> mask_;    // per MDP state: the reachable q
     std::vector<StateId> first_;         // per reachable MDP state: the product state of its lowest q
