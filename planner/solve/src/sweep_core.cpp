@@ -29,23 +29,30 @@ struct CoreChunk {
 
 /// What the visitors share, per product state: fixed or not, a fixed state's class distribution, the choices.
 struct CoreState {
+    /// fixed[x]: x is not fixed; fixed with a distribution over several classes; otherwise the class it ends in.
+    static constexpr std::uint8_t kOpen = 255, kMixed = 254;
+
     CoreState(std::size_t numStates, std::size_t numClasses, const Objectives& objectives, bool reduce, double tol)
         : objectives(objectives), reduce(reduce), tol(tol), nc(numClasses) {
         choices.base.assign(numStates, 0);
         choices.slot.assign(numStates, SharedChoices::kNoSlot);
-        fixed.assign(numStates, 0);
+        fixed.assign(numStates, kOpen);
         dist.assign(numStates * nc, 0.0);
     }
 
     /// Fixes x with all its mass in class c, taking `row` (goal states: none).
     void fixInClass(StateId x, std::uint32_t c, RowId row = 0) {
-        fixed[x] = 1;
+        fixed[x] = static_cast<std::uint8_t>(c);
         dist[std::size_t(x) * nc + c] = 1.0;
         choices.base[x] = row;
     }
 
     /// Adds probability `pe` of fixed state t's class distribution to `classes`.
     void addFixed(StateId t, double pe, double* classes) const {
+        if (fixed[t] != kMixed) {  // pe * 1.0 in one class, pe * 0.0 (adds nothing) in the others
+            classes[fixed[t]] += pe;
+            return;
+        }
         const double* d = &dist[std::size_t(t) * nc];
         for (std::size_t c = 0; c < nc; ++c) classes[c] += pe * d[c];
     }
@@ -54,9 +61,9 @@ struct CoreState {
     const bool reduce;
     const double tol;
     const std::size_t nc;
-    SharedChoices choices;     // slot = core index
-    std::vector<char> fixed;   // per product state
-    std::vector<double> dist;  // nc per product state: a fixed state's class distribution
+    SharedChoices choices;            // slot = core index
+    std::vector<std::uint8_t> fixed;  // per product state
+    std::vector<double> dist;         // nc per product state: a fixed state's class distribution
 };
 
 /// Settles product states one at a time (fixed, or a core state of its chunk); one per thread.
@@ -80,7 +87,7 @@ class StateVisitor {
         for (std::size_t k = 0; k < rows; ++k) {
             double* classes = &rowClasses_[k * nc];
             for (auto e = v.begin(k); e < v.end(k); ++e) {
-                if (!s_.fixed[v.succ[e]]) return false;
+                if (s_.fixed[v.succ[e]] == CoreState::kOpen) return false;
                 s_.addFixed(v.succ[e], v.prob[e], classes);
             }
             for (std::size_t i = 0; i < d; ++i)
@@ -93,12 +100,23 @@ class StateVisitor {
                 for (std::size_t i = 0; i < d && dominatesAll; ++i)
                     dominatesAll = rowObjectives_[other * d + i] <= rowObjectives_[k * d + i] + s_.tol;
             if (!dominatesAll) continue;
-            s_.fixed[x] = 1;
+            s_.fixed[x] = oneClass(&rowClasses_[k * nc]);
             s_.choices.base[x] = v.firstRow + RowId(k);
             std::copy_n(&rowClasses_[k * nc], nc, &s_.dist[std::size_t(x) * nc]);
             return true;
         }
         return false;
+    }
+
+    /// The class that holds all of `classes` (1.0 there, 0.0 elsewhere), or kMixed.
+    std::uint8_t oneClass(const double* classes) const {
+        std::uint8_t out = CoreState::kMixed;
+        for (std::size_t c = 0; c < s_.nc; ++c) {
+            if (classes[c] == 0.0) continue;
+            if (classes[c] != 1.0 || out != CoreState::kMixed) return CoreState::kMixed;
+            out = static_cast<std::uint8_t>(c);
+        }
+        return out;
     }
 
     void addCoreState(StateId x, const StateView& v, CoreChunk& out) {
@@ -108,7 +126,7 @@ class StateVisitor {
             std::fill(classes_.begin(), classes_.end(), 0.0);
             for (auto e = v.begin(k); e < v.end(k); ++e) {
                 const StateId t = v.succ[e];
-                if (s_.fixed[t]) {
+                if (s_.fixed[t] != CoreState::kOpen) {
                     s_.addFixed(t, v.prob[e], classes_.data());
                 } else {
                     POPLAR_ASSERT(s_.choices.slot[t] != SharedChoices::kNoSlot, "successor visited first");
@@ -169,7 +187,7 @@ void appendChunk(CoreChunk&& chunk, SweepCore& core, SharedChoices& choices) {
 /// The core with its root: x0's slot, or x0's class distribution when x0 is fixed.
 SweepCore finish(CoreState&& state, SweepCore&& core, StateId x0) {
     core.numClasses = state.nc;
-    if (state.fixed[x0]) {
+    if (state.fixed[x0] != CoreState::kOpen) {
         core.rootOutcomes.assign(state.nc, 0.0);
         state.addFixed(x0, 1.0, core.rootOutcomes.data());
     } else {
