@@ -44,9 +44,9 @@ ProductSpace::ProductSpace(const MdpRows& mdp, const Pdfa& pdfa, const ProductOp
     checkBudget(options, n * kBytesPerMdpState, "exploring the product of " + std::to_string(n) + " MDP states");
     const detail::SymbolMap toSymbol(mdp.propositions(), pdfa);
     try {
-        symbol_.resize(n);
+        perMdp_.resize(n);
         base::forEachRange(n, 64, options.threads, [&](std::size_t, std::size_t begin, std::size_t end) {
-            for (std::size_t s = begin; s < end; ++s) symbol_[s] = toSymbol(mdp.label(StateId(s)));
+            for (std::size_t s = begin; s < end; ++s) perMdp_[s].symbol = toSymbol(mdp.label(StateId(s)));
         });
         explore(options);
         number(options);
@@ -57,9 +57,8 @@ ProductSpace::ProductSpace(const MdpRows& mdp, const Pdfa& pdfa, const ProductOp
 }
 
 void ProductSpace::explore(const ProductOptions& options) {
-    mask_.assign(mdp_->numStates(), 0);
     const StateId s0 = mdp_->initial();
-    mask_[s0] = std::uint64_t{1} << step(pdfa_->initial(), s0);
+    perMdp_[s0].mask = std::uint64_t{1} << step(pdfa_->initial(), s0);
     // Level by level from the top: a state's mask is complete once every level above it is done.
     std::atomic<std::uint64_t> states{0}, mdpTransitions{0}, rows{0}, transitions{0};
     std::size_t done = 0;
@@ -70,7 +69,7 @@ void ProductSpace::explore(const ProductOptions& options) {
             std::uint64_t localStates = 0, localMdp = 0, localRows = 0, localTransitions = 0;
             for (std::size_t pos = begin + from; pos < begin + to; ++pos) {
                 const StateId s = levels_->state(pos);
-                const std::uint64_t m = std::atomic_ref<std::uint64_t>(mask_[s]).load(std::memory_order_relaxed);
+                const std::uint64_t m = std::atomic_ref<std::uint64_t>(perMdp_[s].mask).load(std::memory_order_relaxed);
                 if (m == 0) continue;
                 const StateRows r = mdp_->rows(s, scratch);
                 const std::uint64_t pairs = __builtin_popcountll(m);
@@ -80,8 +79,8 @@ void ProductSpace::explore(const ProductOptions& options) {
                 localTransitions += pairs * r.numEntries();
                 for (std::uint32_t e = r.rowStart.front(); e < r.rowStart.back(); ++e) {
                     const StateId t = r.successors[e];
-                    const std::uint64_t reached = t == terminal_ ? m : image(*pdfa_, m, symbol_[t]);
-                    std::atomic_ref<std::uint64_t> target(mask_[t]);
+                    const std::uint64_t reached = t == terminal_ ? m : image(*pdfa_, m, perMdp_[t].symbol);
+                    std::atomic_ref<std::uint64_t> target(perMdp_[t].mask);
                     if ((target.load(std::memory_order_relaxed) & reached) != reached)
                         target.fetch_or(reached, std::memory_order_relaxed);
                 }
@@ -102,7 +101,7 @@ void ProductSpace::explore(const ProductOptions& options) {
 
 void ProductSpace::number(const ProductOptions& options) {
     std::uint64_t total = 0;
-    for (std::uint64_t m : mask_) total += __builtin_popcountll(m);
+    for (const PerMdpState& m : perMdp_) total += __builtin_popcountll(m.mask);
     if (total > options.maxStates)
         throw base::LimitError(options.source,
                                "the product exceeds --max-states = " + std::to_string(options.maxStates) +
@@ -110,7 +109,6 @@ void ProductSpace::number(const ProductOptions& options) {
     if (total >= UINT32_MAX) throw base::LimitError(options.source, "the product has more than 2^32 states");
     if (rows_ >= UINT32_MAX) throw base::LimitError(options.source, "the product has more than 2^32 choices");
     checkBudget(options, total * kBytesPerState, "the product's " + std::to_string(total) + " states");
-    first_.assign(mdp_->numStates(), 0);
     levelRange_.assign(levels_->numLevels(), {});
     mdpState_.reserve(total);
     pdfaState_.reserve(total);
@@ -119,13 +117,14 @@ void ProductSpace::number(const ProductOptions& options) {
         levelRange_[level].begin = numStates();
         for (std::size_t pos = levels_->start[level]; pos < levels_->start[level + 1]; ++pos) {
             const StateId s = levels_->state(pos);
-            first_[s] = numStates();
-            if (mask_[s] != 0 && s != terminal_ && !pdfa_->inAlphabet(symbol_[s]))
+            PerMdpState& m = perMdp_[s];
+            m.first = numStates();
+            if (m.mask != 0 && s != terminal_ && !pdfa_->inAlphabet(m.symbol))
                 throw detail::labelOutsideAlphabet(*pdfa_, mdp_->stateName(s), mdp_->label(s), mdp_->propositions());
-            const std::uint32_t choices = mask_[s] ? mdp_->numChoices(s) : 0;
-            for (std::uint64_t m = mask_[s]; m != 0; m &= m - 1) {
+            const std::uint32_t choices = m.mask ? mdp_->numChoices(s) : 0;
+            for (std::uint64_t q = m.mask; q != 0; q &= q - 1) {
                 mdpState_.push_back(s);
-                pdfaState_.push_back(static_cast<std::uint32_t>(__builtin_ctzll(m)));
+                pdfaState_.push_back(static_cast<std::uint32_t>(__builtin_ctzll(q)));
                 groupStart_.push_back(groupStart_.back() + choices);
             }
         }
@@ -155,7 +154,7 @@ void ProductSpace::forEachLevelUp(std::size_t threads, std::size_t chunks, const
             RowScratch scratch;
             for (std::size_t pos = begin + from; pos < begin + to; ++pos) {
                 const StateId s = levels_->state(pos);
-                if (mask_[s] != 0) visit(chunk, s, mdp_->rows(s, scratch));
+                if (perMdp_[s].mask != 0) visit(chunk, s, mdp_->rows(s, scratch));
             }
         });
         levelDone(level);

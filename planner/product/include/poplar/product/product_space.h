@@ -56,13 +56,16 @@ class ProductSpace {
     const std::vector<RowId>& groupStart() const { return groupStart_; }
 
     /// The PDFA states q with (s, q) reachable, as a bit mask; 0 when s is unreachable.
-    std::uint64_t pdfaMask(StateId s) const { return mask_[s]; }
+    std::uint64_t pdfaMask(StateId s) const { return perMdp_[s].mask; }
     /// The product state of the reachable pair (s, q).
     StateId index(StateId s, std::uint32_t q) const {
-        return first_[s] + static_cast<StateId>(__builtin_popcountll(mask_[s] & ((std::uint64_t{1} << q) - 1)));
+        const PerMdpState& m = perMdp_[s];
+        return m.first + static_cast<StateId>(__builtin_popcountll(m.mask & ((std::uint64_t{1} << q) - 1)));
     }
     /// The PDFA state after entering s from q: delta(q, L(s)), and q itself at the termination state.
-    std::uint32_t step(std::uint32_t q, StateId s) const { return s == terminal_ ? q : pdfa_->next(q, symbol_[s]); }
+    std::uint32_t step(std::uint32_t q, StateId s) const {
+        return s == terminal_ ? q : pdfa_->next(q, perMdp_[s].symbol);
+    }
     /// The MDP's levels; product level l holds the product states of the MDP states of level l.
     const Levels& levels() const { return *levels_; }
     StateRange levelRange(std::size_t level) const { return levelRange_[level]; }
@@ -91,10 +94,14 @@ class ProductSpace {
     const MdpRows* mdp_;
     const Pdfa* pdfa_;
     const Levels* levels_;
-    StateId terminal_;                   // the MDP's termination state (MdpRows::terminal is virtual)
-    std::vector<std::uint32_t> symbol_;  // per MDP state: its label over the PDFA's propositions
-    std::vector<std::uint64_t> mask_;    // per MDP state: the reachable q
-    std::vector<StateId> first_;         // per reachable MDP state: the product state of its lowest q
+    StateId terminal_;  // the MDP's termination state (MdpRows::terminal is virtual)
+    // What the product keeps per MDP state, together: a successor's remapping reads all of it.
+    struct PerMdpState {
+        std::uint64_t mask = 0;    // the reachable q
+        StateId first = 0;         // when reachable: the product state of its lowest q
+        std::uint32_t symbol = 0;  // its label over the PDFA's propositions
+    };
+    std::vector<PerMdpState> perMdp_;
     std::vector<StateRange> levelRange_;
     std::vector<StateId> mdpState_;
     std::vector<std::uint32_t> pdfaState_;
@@ -105,9 +112,7 @@ class ProductSpace {
 
   public:
     /// Bytes of the arrays per MDP state and per product state, for memory estimates.
-    static constexpr std::size_t kBytesPerMdpState = sizeof(decltype(symbol_)::value_type) +
-                                                     sizeof(decltype(mask_)::value_type) +
-                                                     sizeof(decltype(first_)::value_type);
+    static constexpr std::size_t kBytesPerMdpState = sizeof(PerMdpState);
     static constexpr std::size_t kBytesPerState = sizeof(decltype(mdpState_)::value_type) +
                                                   sizeof(decltype(pdfaState_)::value_type) +
                                                   sizeof(decltype(groupStart_)::value_type);
