@@ -1,6 +1,7 @@
 #include "sweep_core.h"
 
 #include <algorithm>
+#include <memory>
 
 #include "poplar/base/errors.h"
 
@@ -37,13 +38,12 @@ struct CoreState {
         choices.base.assign(numStates, 0);
         choices.slot.assign(numStates, SharedChoices::kNoSlot);
         fixed.assign(numStates, kOpen);
-        dist.assign(numStates * nc, 0.0);
+        dist = std::make_unique_for_overwrite<double[]>(numStates * nc);  // untouched pages cost nothing
     }
 
     /// Fixes x with all its mass in class c, taking `row` (goal states: none).
     void fixInClass(StateId x, std::uint32_t c, RowId row = 0) {
         fixed[x] = static_cast<std::uint8_t>(c);
-        dist[std::size_t(x) * nc + c] = 1.0;
         choices.base[x] = row;
     }
 
@@ -63,7 +63,7 @@ struct CoreState {
     const std::size_t nc;
     SharedChoices choices;            // slot = core index
     std::vector<std::uint8_t> fixed;  // per product state
-    std::vector<double> dist;         // nc per product state: a fixed state's class distribution
+    std::unique_ptr<double[]> dist;   // nc per product state, written and read for kMixed states only
 };
 
 /// Settles product states one at a time (fixed, or a core state of its chunk); one per thread.
@@ -102,7 +102,7 @@ class StateVisitor {
             if (!dominatesAll) continue;
             s_.fixed[x] = oneClass(&rowClasses_[k * nc]);
             s_.choices.base[x] = v.firstRow + RowId(k);
-            std::copy_n(&rowClasses_[k * nc], nc, &s_.dist[std::size_t(x) * nc]);
+            if (s_.fixed[x] == CoreState::kMixed) std::copy_n(&rowClasses_[k * nc], nc, &s_.dist[std::size_t(x) * nc]);
             return true;
         }
         return false;
