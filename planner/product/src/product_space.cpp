@@ -77,9 +77,16 @@ void ProductSpace::explore(const ProductOptions& options) {
                 localMdp += r.numEntries();
                 localRows += pairs * r.numRows();
                 localTransitions += pairs * r.numEntries();
+                // Most successors share a label: the image of m is recomputed only when the symbol changes.
+                std::uint32_t symbol = UINT32_MAX;
+                std::uint64_t symbolImage = 0;
                 for (std::uint32_t e = r.rowStart.front(); e < r.rowStart.back(); ++e) {
                     const StateId t = r.successors[e];
-                    const std::uint64_t reached = t == terminal_ ? m : image(*pdfa_, m, perMdp_[t].symbol);
+                    if (t != terminal_ && perMdp_[t].symbol != symbol) {
+                        symbol = perMdp_[t].symbol;
+                        symbolImage = image(*pdfa_, m, symbol);
+                    }
+                    const std::uint64_t reached = t == terminal_ ? m : symbolImage;
                     std::atomic_ref<std::uint64_t> target(perMdp_[t].mask);
                     if ((target.load(std::memory_order_relaxed) & reached) != reached)
                         target.fetch_or(reached, std::memory_order_relaxed);
