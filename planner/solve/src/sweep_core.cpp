@@ -26,6 +26,14 @@ struct CoreChunk {
     std::vector<std::uint32_t> massStart{0};
     std::vector<std::uint32_t> massClass;
     std::vector<double> mass;
+
+    /// Empties the chunk and keeps its buffers.
+    void clear() {
+        for (auto* v : {&states, &productRow, &column, &massClass}) v->clear();
+        for (auto* v : {&groupStart, &entryStart, &massStart}) v->assign(1, 0);
+        prob.clear();
+        mass.clear();
+    }
 };
 
 /// What the visitors share, per product state: fixed or not, a fixed state's class distribution, the choices.
@@ -268,7 +276,7 @@ SweepCore buildSweepCore(const ProductSpace& space, const Objectives& objectives
         [&](std::size_t) {
             for (CoreChunk& chunk : chunks) {
                 appendChunk(std::move(chunk), core, state.choices);
-                chunk = CoreChunk{};
+                chunk.clear();  // its buffers serve the next level
             }
         });
     POPLAR_ASSERT(core.column.size() < UINT32_MAX, "entry indices fit 32 bits");
