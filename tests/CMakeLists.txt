@@ -39,8 +39,31 @@ add_test(NAME "regress: a bad expectation fails with exit code 2"
                           { "$1" -q regress "$2/bad.yaml" 2> "$2/bad.txt"; test $? -eq 2; } &&
                           grep -E 'bad.yaml:[0-9]+: expect.validation\[0\].verdict: expected PASS or FAIL' "$2/bad.txt"]=]
                  sh $<TARGET_FILE:poplar> ${POPLAR_REGRESS_SCRATCH}-2 ${PROJECT_SOURCE_DIR}/scenarios)
+# --slow on a folder with a copy of the tiny garden and one marked slow: by default and with `skip` the slow one is
+# reported skipped; `only` runs it and skips the other; a bad --slow value and a bad mark exit with 2.
+add_test(NAME "regress: --slow chooses the scenarios marked slow"
+         COMMAND sh -c [=[mkdir -p "$2" && cp "$3/garden.pdfa.yaml" "$3/garden-tiny.yaml" "$2/" &&
+                          sed 's/^expect:$/expect:\n  slow: true/' "$3/garden-tiny.yaml" > "$2/slow.yaml" &&
+                          "$1" regress "$2" > "$2/default.txt" &&
+                          grep -F "slow ($2/slow.yaml): skipped (slow; --slow include to run)" "$2/default.txt" &&
+                          grep -F "PASS: 0 of 10 checks failed in 1 scenario file; 1 skipped" "$2/default.txt" &&
+                          "$1" regress --slow only "$2" > "$2/only.txt" &&
+                          grep -F "garden-tiny ($2/garden-tiny.yaml): skipped (not slow; --slow only runs the slow scenarios)" "$2/only.txt" &&
+                          grep -F "PASS: 0 of 10 checks failed in 1 scenario file; 1 skipped" "$2/only.txt"]=]
+                 sh $<TARGET_FILE:poplar> ${POPLAR_REGRESS_SCRATCH}-3 ${PROJECT_SOURCE_DIR}/scenarios)
+add_test(NAME "regress: a bad --slow value or slow mark fails with exit code 2"
+         COMMAND sh -c [=[mkdir -p "$2" && cp "$3/garden.pdfa.yaml" "$2/" &&
+                          { "$1" regress --slow sometimes "$3/garden-tiny.yaml" 2> "$2/flag.txt"; test $? -eq 2; } &&
+                          grep -F -- "--slow: sometimes not in {skip,include,only}" "$2/flag.txt" &&
+                          sed 's/^expect:$/expect:\n  slow: maybe/' "$3/garden-tiny.yaml" > "$2/bad.yaml" &&
+                          { "$1" regress "$2" 2> "$2/mark.txt"; test $? -eq 2; } &&
+                          grep -E 'bad.yaml:[0-9]+: expect.slow: expected true or false' "$2/mark.txt"]=]
+                 sh $<TARGET_FILE:poplar> ${POPLAR_REGRESS_SCRATCH}-4 ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties("regress: scenarios/" "regress: a perturbed copy fails with exit code 1"
-                     "regress: a bad expectation fails with exit code 2" PROPERTIES TIMEOUT 900 LABELS regress)
+                     "regress: a bad expectation fails with exit code 2"
+                     "regress: --slow chooses the scenarios marked slow"
+                     "regress: a bad --slow value or slow mark fails with exit code 2"
+                     PROPERTIES TIMEOUT 900 LABELS regress)
 # The scale gardens of scenarios/scale/ (garden-32: about 1.5 minutes and 5 GB) are outside the default suite:
 # configure with -DPOPLAR_SLOW_TESTS=ON and run `ctest -L slow`.
 option(POPLAR_SLOW_TESTS "Register the slow regression of the scale gardens (scenarios/scale)" OFF)

@@ -21,55 +21,14 @@
 #include "poplar/regression/regression.h"
 #include "poplar/regression/regression_report.h"
 #include "poplar/regression/regression_update.h"
+#include "regression_fixtures.h"
 
 using namespace poplar;
 using namespace poplar::eval;
+using namespace poplar::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string repositoryPath(const std::string& relative) { return std::string(POPLAR_SOURCE_DIR) + "/" + relative; }
-
-/// The shipped scenarios are gardens.
-const sim::WorldFormat kGardenFormat = sim::gardenFormat();
-
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-/// `text` with its only occurrence of `from` replaced by `to`.
-std::string replacedOnce(const std::string& text, const std::string& from, const std::string& to) {
-    const std::size_t at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    REQUIRE(text.find(from, at + 1) == std::string::npos);
-    return text.substr(0, at) + to + text.substr(at + from.size());
-}
-
-/// A fresh folder holding a copy of the garden PDFA, for perturbed scenario copies; removed at the end.
-class ScratchFolder {
-  public:
-    ScratchFolder() {
-        std::string pattern = (fs::temp_directory_path() / "poplar-regress-XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        dir_ = pattern;
-        fs::copy_file(repositoryPath("scenarios/garden.pdfa.yaml"), dir_ / "garden.pdfa.yaml");
-    }
-    ~ScratchFolder() { fs::remove_all(dir_); }
-    ScratchFolder(const ScratchFolder&) = delete;
-    ScratchFolder& operator=(const ScratchFolder&) = delete;
-
-    std::string write(const std::string& name, const std::string& text) const {
-        std::ofstream(dir_ / name, std::ios::binary) << text;
-        return (dir_ / name).string();
-    }
-    const fs::path& dir() const { return dir_; }
-
-  private:
-    fs::path dir_;
-};
 
 ScenarioReport runFile(const std::string& file) {
     const RegressionCase c = loadRegressionCase(file, kGardenFormat);
@@ -565,7 +524,7 @@ TEST_CASE("Regression: bad expectations are InputErrors naming file, line and ke
     CHECK(error("expect:\n") ==
           "my.yaml:2: expect: expected a mapping with at least one of model, policies, front, validation");
     CHECK(error("expect:\n  mode1: {}\n") ==
-          "my.yaml:3: expect.mode1: unknown key (expected one of: model, policies, front, validation)");
+          "my.yaml:3: expect.mode1: unknown key (expected one of: slow, model, policies, front, validation)");
     CHECK(error("expect:\n  model: {mdp_states: 3}\n") == "no error");
     CHECK(error("expect:\n  policies:\n    - weights: [1, 1, 1, 1]\n      order: strongest\n      outcomes: {}\n") ==
           "my.yaml:5: expect.policies[0].order: expected weak or weak-star or strong, got 'strongest'");
@@ -674,7 +633,8 @@ TEST_CASE("Regression: JUnit XML and JSON outputs", "[regression]") {
 
     const std::string xml = regressionJunit({r});
     CHECK_THAT(xml, Catch::StartsWith("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"poplar regress\" "
-                                      "tests=\"2\" failures=\"1\" errors=\"0\" time=\"1.500\">\n"));
+                                      "tests=\"2\" failures=\"1\" errors=\"0\" skipped=\"0\" "
+                                      "time=\"1.500\">\n"));
     CHECK_THAT(xml, Catch::Contains("<testsuite name=\"g&lt;1&gt;\" file=\"dir/g.yaml\" tests=\"2\" failures=\"1\""));
     CHECK_THAT(xml, Catch::Contains("<testcase classname=\"g&lt;1&gt;\" name=\"expect.model.mdp_states\" "
                                     "file=\"dir/g.yaml\" line=\"3\" time=\"0.000\"/>"));

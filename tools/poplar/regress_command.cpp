@@ -1,6 +1,7 @@
 // poplar regress [DIR|FILE...]: the scenario regression suite. Runs the `expect:` section of every scenario file
 // (default: the folder scenarios/), prints a table (scenario, check, expected, got, verdict), writes --junit FILE
-// and --json FILE, and exits with 1 when a check failed. --update rewrites the expectations that no longer hold
+// and --json FILE, and exits with 1 when a check failed. Scenarios marked `slow: true` in their expect: section
+// run only when named or asked for (--slow include|only). --update rewrites the expectations that no longer hold
 // from the run (docs/regression.md).
 
 #include <algorithm>
@@ -26,6 +27,7 @@ namespace {
 struct RegressOptions {
     std::vector<std::string> paths;
     std::string order;  // empty: each scenario's order
+    std::string slow;   // empty: skip the slow scenarios of folders, run the files named
     std::string junit, json;
     bool update = false;
     int threads = 0;  // 0: one per core
@@ -57,20 +59,36 @@ void run(const RegressOptions& o) {
     for (const std::string& report : {o.junit, o.json})  // an unwritable report fails before the run
         if (!report.empty()) probeWritableFolder(std::filesystem::path(report).parent_path());
     const sim::WorldFormat format = sim::gardenFormat();  // the scenarios are gardens
-    const std::vector<std::string> files =
-        eval::regressionFiles(o.paths.empty() ? std::vector<std::string>{"scenarios"} : o.paths, format);
-    // Every file and every expectation is read before anything runs, so that bad input fails fast.
+    std::optional<eval::SlowScenarios> slow;
+    if (o.slow == "skip") slow = eval::SlowScenarios::Skip;
+    if (o.slow == "include") slow = eval::SlowScenarios::Include;
+    if (o.slow == "only") slow = eval::SlowScenarios::Only;
+    const std::vector<eval::RegressionFile> files =
+        eval::selectRegressionFiles(o.paths.empty() ? std::vector<std::string>{"scenarios"} : o.paths, format, slow);
+    // Every file and every expectation that runs is read before anything runs, so that bad input fails fast; a
+    // skipped file only as far as its slow mark, so that its model is never built.
     std::optional<planner::StochasticOrder> order;
     if (!o.order.empty()) order = planner::parseStochasticOrder(o.order, {"", 0, "--order"});
-    std::vector<eval::RegressionCase> cases;
-    for (const std::string& file : files) cases.push_back(eval::loadRegressionCase(file, format, order));
+    std::vector<std::optional<eval::RegressionCase>> cases;
+    for (const eval::RegressionFile& f : files) {
+        cases.emplace_back();
+        if (f.skipped.empty()) cases.back() = eval::loadRegressionCase(f.file, format, order);
+    }
     if (o.update)  // the rewritten scenario replaces the old one through a temporary file in its folder
-        for (const eval::RegressionCase& c : cases) probeWritableFolder(std::filesystem::path(c.file).parent_path());
+        for (const eval::RegressionFile& f : files)
+            if (f.skipped.empty()) probeWritableFolder(std::filesystem::path(f.file).parent_path());
 
     eval::RegressionOptions ro;
     ro.threads = sim::threadsOrDefault(o.threads);
     std::vector<eval::ScenarioReport> reports;
-    for (const eval::RegressionCase& c : cases) {
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        if (!cases[i]) {
+            reports.push_back(eval::skippedReport(files[i]));
+            std::printf("%s (%s): skipped (%s)\n", reports.back().scenario.c_str(), files[i].file.c_str(),
+                        files[i].skipped.c_str());
+            continue;
+        }
+        const eval::RegressionCase& c = *cases[i];
         const eval::Observed observed = eval::observe(c, ro);
         reports.push_back(eval::compare(c, observed));
         const eval::ScenarioReport& r = reports.back();
@@ -98,6 +116,10 @@ void registerRegress(CLI::App& app, const GlobalOptions& /*global*/) {
                     "Check the entries that name no order under this stochastic order (weak, weak-star, strong) "
                     "instead of the scenario's order: (else weak); a file without expectations records it")
         ->check(CLI::IsMember({"weak", "weak-star", "strong"}));
+    cmd->add_option("--slow", options->slow,
+                    "Which scenarios run by their expect.slow mark: skip (the others), include (all) or only (the "
+                    "slow ones); default: skip the slow scenarios of a folder, run the files named")
+        ->check(CLI::IsMember({"skip", "include", "only"}));
     cmd->add_option("--junit", options->junit, "Also write the results as JUnit XML to this file");
     cmd->add_option("--json", options->json, "Also write the results as JSON to this file");
     cmd->add_flag("--update", options->update,

@@ -233,6 +233,25 @@ std::optional<Located> locate(const YAML::Node& root, const std::string& source)
     return found;
 }
 
+/// The section's mapping with its keys checked; it needs a check besides `slow`.
+YamlMap sectionMap(const base::YamlReader& r, const Located& found) {
+    const char* const problem = "expected a mapping with at least one of model, policies, front, validation";
+    if (!found.value.IsMap()) r.fail(found.key, "expect", problem);
+    const YamlMap f(r, found.value, "expect", {"slow", "model", "policies", "front", "validation"});
+    if (!f.has("model") && !f.has("policies") && !f.has("front") && !f.has("validation"))
+        r.fail(found.key, "expect", problem);
+    return f;
+}
+
+/// The section's `slow` key when written: an unquoted true or false.
+std::optional<Written> readSlow(const base::YamlReader& r, const YamlMap& f) {
+    const YAML::Node n = f.get("slow");
+    if (!n) return std::nullopt;
+    if (!base::YamlReader::isPlainScalar(n) || (n.Scalar() != "true" && n.Scalar() != "false"))
+        r.fail(n, f.child("slow"), "expected true or false, got " + base::YamlReader::kindOf(n));
+    return Written{n.Scalar(), base::YamlReader::lineOf(n)};
+}
+
 /// A blank line, or a comment starting in column 0: such lines after a section belong to what follows it.
 bool isTopLevelFiller(std::string_view line) {
     const std::size_t first = line.find_first_not_of(" \t\r\n");
@@ -304,19 +323,28 @@ std::optional<ExpectSection> findExpectSection(const std::string& yamlText, cons
     return section;
 }
 
+bool markedSlow(const std::string& yamlText, const std::string& sourceName) {
+    const auto found = locate(base::parseYaml(yamlText, sourceName), sourceName);
+    if (!found) return false;
+    const base::YamlReader r(sourceName);
+    const std::optional<Written> slow = readSlow(r, sectionMap(r, *found));
+    return slow && slow->text == "true";
+}
+
 std::optional<Expectations> parseExpectations(const std::string& yamlText, const std::string& sourceName,
                                               const planner::Pdfa& pdfa, planner::StochasticOrder order) {
     const auto found = locate(base::parseYaml(yamlText, sourceName), sourceName);
     if (!found) return std::nullopt;
     const Parser p(sourceName, pdfa, order);
-    const YAML::Node& n = found->value;
-    if (!n.IsMap() || n.size() == 0)
-        p.fail(found->key, "expect", "expected a mapping with at least one of model, policies, front, validation");
-    const YamlMap f(p, n, "expect", {"model", "policies", "front", "validation"});
+    const YamlMap f = sectionMap(p, *found);
     Expectations e;
     e.file = sourceName;
     e.line = found->key.Mark().line + 1;
     e.order = order;
+    if (const std::optional<Written> slow = readSlow(p, f)) {
+        e.slow = slow->text == "true";
+        e.slowWritten = *slow;
+    }
     if (const YAML::Node m = f.get("model")) e.sizes = readModel(p, m);
     if (const YAML::Node ps = f.get("policies")) {
         p.expectNonEmptyList(ps, "expect.policies", "policies");

@@ -109,6 +109,29 @@ std::vector<std::string> regressionFiles(const std::vector<std::string>& paths, 
     return files;
 }
 
+std::vector<RegressionFile> selectRegressionFiles(const std::vector<std::string>& paths, const sim::WorldFormat& format,
+                                                  std::optional<SlowScenarios> slow) {
+    std::vector<RegressionFile> out;
+    std::size_t skipped = 0;
+    for (const std::string& path : paths) {
+        const bool named = !fs::is_directory(path);
+        for (std::string& file : regressionFiles({path}, format)) {
+            const bool marked = markedSlow(base::readTextFile(file, "scenario file"), file);
+            const SlowScenarios mode = slow.value_or(named ? SlowScenarios::Include : SlowScenarios::Skip);
+            std::string why;
+            if (marked && mode == SlowScenarios::Skip) why = "slow; --slow include to run";
+            if (!marked && mode == SlowScenarios::Only) why = "not slow; --slow only runs the slow scenarios";
+            skipped += why.empty() ? 0 : 1;
+            out.push_back({std::move(file), std::move(why)});
+        }
+    }
+    if (!out.empty() && skipped == out.size())
+        throw base::InputError(
+            base::SourceLocation{"", 0, "--slow"},
+            "nothing to run: every scenario file is skipped (" + out.front().file + ": " + out.front().skipped + ")");
+    return out;
+}
+
 RegressionCase loadRegressionCase(const std::string& file, const sim::WorldFormat& format,
                                   std::optional<planner::StochasticOrder> order) {
     std::string text = base::readTextFile(file, "scenario file");
@@ -249,8 +272,12 @@ std::size_t ScenarioReport::failures() const {
         std::count_if(checks.begin(), checks.end(), [](const CheckResult& r) { return !r.passed; }));
 }
 
+ScenarioReport skippedReport(const RegressionFile& file) {
+    return {fs::path(file.file).stem().string(), file.file, {}, 0, file.skipped};
+}
+
 ScenarioReport compare(const RegressionCase& c, const Observed& observed) {
-    ScenarioReport report{c.world->name(), c.file, {}, observed.seconds};
+    ScenarioReport report{c.world->name(), c.file, {}, observed.seconds, ""};
     const Expectations& e = c.expectations;
     const std::string& file = c.file;
     if (!c.hasSection) {

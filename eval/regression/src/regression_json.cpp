@@ -4,7 +4,7 @@ namespace poplar::eval {
 
 nlohmann::json regressionJson(const std::vector<ScenarioReport>& reports) {
     nlohmann::json scenarios = nlohmann::json::array();
-    std::size_t checks = 0, failures = 0;
+    std::size_t checks = 0, failures = 0, skipped = 0;
     double seconds = 0;
     for (const ScenarioReport& r : reports) {
         nlohmann::json list = nlohmann::json::array();
@@ -20,16 +20,15 @@ nlohmann::json regressionJson(const std::vector<ScenarioReport>& reports) {
                              {"file", r.file},
                              {"seconds", r.seconds},
                              {"failures", r.failures()},
+                             {"skipped", r.skipped},
                              {"checks", std::move(list)}});
+        skipped += r.skipped.empty() ? 0 : 1;
         checks += r.checks.size();
         failures += r.failures();
         seconds += r.seconds;
     }
-    return {{"passed", failures == 0},
-            {"checks", checks},
-            {"failures", failures},
-            {"seconds", seconds},
-            {"scenarios", std::move(scenarios)}};
+    return {{"passed", failures == 0}, {"checks", checks},   {"failures", failures},
+            {"skipped", skipped},      {"seconds", seconds}, {"scenarios", std::move(scenarios)}};
 }
 
 }  // namespace poplar::eval

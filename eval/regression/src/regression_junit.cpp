@@ -53,13 +53,20 @@ std::string seconds(double s) {
 }  // namespace
 
 std::string regressionJunit(const std::vector<ScenarioReport>& reports) {
-    std::size_t checks = 0, failures = 0;
+    std::size_t checks = 0, failures = 0, skipped = 0;
     double total = 0;
     std::string suites;
     for (const ScenarioReport& r : reports) {
+        // A skipped file is one skipped test case, `expect`, with the reason.
+        const bool skip = !r.skipped.empty();
         suites += "  <testsuite" + attr("name", r.scenario) + attr("file", r.file) +
-                  attr("tests", std::to_string(r.checks.size())) + attr("failures", std::to_string(r.failures())) +
-                  attr("errors", "0") + attr("skipped", "0") + attr("time", seconds(r.seconds)) + ">\n";
+                  attr("tests", std::to_string(skip ? 1 : r.checks.size())) +
+                  attr("failures", std::to_string(r.failures())) + attr("errors", "0") +
+                  attr("skipped", skip ? "1" : "0") + attr("time", seconds(r.seconds)) + ">\n";
+        if (skip)
+            suites += "    <testcase" + attr("classname", r.scenario) + attr("name", "expect") + attr("file", r.file) +
+                      attr("time", seconds(0)) + ">\n      <skipped" + attr("message", r.skipped) +
+                      "/>\n    </testcase>\n";
         for (const CheckResult& c : r.checks) {
             suites += "    <testcase" + attr("classname", r.scenario) + attr("name", c.name) + attr("file", r.file) +
                       attr("line", std::to_string(c.line)) + attr("time", seconds(c.seconds));
@@ -74,11 +81,13 @@ std::string regressionJunit(const std::vector<ScenarioReport>& reports) {
         suites += "  </testsuite>\n";
         checks += r.checks.size();
         failures += r.failures();
+        skipped += skip ? 1 : 0;
         total += r.seconds;
     }
     return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites" + attr("name", "poplar regress") +
-           attr("tests", std::to_string(checks)) + attr("failures", std::to_string(failures)) + attr("errors", "0") +
-           attr("time", seconds(total)) + ">\n" + suites + "</testsuites>\n";
+           attr("tests", std::to_string(checks + skipped)) + attr("failures", std::to_string(failures)) +
+           attr("errors", "0") + attr("skipped", std::to_string(skipped)) + attr("time", seconds(total)) + ">\n" +
+           suites + "</testsuites>\n";
 }
 
 }  // namespace poplar::eval

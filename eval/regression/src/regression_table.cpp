@@ -55,9 +55,14 @@ std::string regressionTable(const std::vector<ScenarioReport>& reports) {
             for (const CheckResult& c : r.checks)
                 if (!c.passed) out += "  " + c.message + "\n";
     }
-    char summary[160];
-    std::snprintf(summary, sizeof summary, "\n%s: %zu of %zu checks failed in %zu scenario file%s\n",
-                  failures > 0 ? "FAIL" : "PASS", failures, checks, reports.size(), reports.size() == 1 ? "" : "s");
+    std::size_t skipped = 0;
+    for (const ScenarioReport& r : reports)
+        if (!r.skipped.empty()) out += (skipped++ == 0 ? "\nskipped:\n  " : "  ") + r.file + ": " + r.skipped + "\n";
+    const std::size_t ran = reports.size() - skipped;
+    char summary[200];
+    std::snprintf(summary, sizeof summary, "\n%s: %zu of %zu checks failed in %zu scenario file%s%s\n",
+                  failures > 0 ? "FAIL" : "PASS", failures, checks, ran, ran == 1 ? "" : "s",
+                  skipped > 0 ? ("; " + std::to_string(skipped) + " skipped").c_str() : "");
     return out + summary;
 }
 

@@ -4,6 +4,7 @@
 ///
 /// ```yaml
 /// expect:                      # a top-level section, anywhere in the file, starting its line
+///   slow: true                 # optional (default false): `poplar regress` runs it only when asked (--slow)
 ///   model: {mdp_states: 10460, mdp_transitions: 280643, product_states: 36649, product_transitions: 946467}
 ///   policies:                  # one solve per weight vector (one weight per objective, normalised)
 ///     - weights: [0.25, 0.25, 0.25, 0.25]
@@ -132,8 +133,10 @@ inline constexpr std::uint64_t kMaxValidationRollouts = 100'000'000;
 
 /// A parsed `expect:` section.
 struct Expectations {
-    std::string file;                                                 ///< the scenario file
-    int line = 0;                                                     ///< line of `expect:`
+    std::string file;     ///< the scenario file
+    int line = 0;         ///< line of `expect:`
+    bool slow = false;    ///< `slow: true`: left out of a run unless asked (markedSlow)
+    Written slowWritten;  ///< how `slow` was written (no text: not written)
     planner::StochasticOrder order = planner::StochasticOrder::weak;  ///< of the entries that name none
     std::vector<SizeExpectation> sizes;
     std::vector<PolicyExpectation> policies;
@@ -154,6 +157,13 @@ struct ExpectSection {
 /// InputError naming the file and line unless it starts its line (block style), since an update replaces the
 /// section's lines. No section: nullopt.
 std::optional<ExpectSection> findExpectSection(const std::string& yamlText, const std::string& sourceName);
+
+/// Whether the `expect:` section of scenario YAML text marks the scenario slow (`slow: true`), so that
+/// `poplar regress` leaves it out unless asked (`--slow`). Reads the section's top-level keys only, never the
+/// preferences or the world, so that a run decides to skip a scenario without building its model. Throws InputError
+/// naming the file, line and key for a `slow` other than an unquoted true or false, and for an unknown or repeated
+/// key of the section. No section: false.
+bool markedSlow(const std::string& yamlText, const std::string& sourceName);
 
 /// Parses the `expect:` section of scenario YAML text read from `sourceName`, against the scenario's PDFA
 /// (class names; the objectives of each entry's order: number of weights, value names); entries without an

@@ -24,6 +24,27 @@ namespace poplar::eval {
 /// for a folder without scenarios.
 std::vector<std::string> regressionFiles(const std::vector<std::string>& paths, const sim::WorldFormat& format);
 
+/// Which scenarios a run covers by their `expect.slow` mark (`poplar regress --slow`).
+enum class SlowScenarios {
+    Skip,     ///< the scenarios not marked slow
+    Include,  ///< all
+    Only,     ///< the slow ones only
+};
+
+/// A scenario file of a run, and why it does not run.
+struct RegressionFile {
+    std::string file;
+    std::string skipped;  ///< "" when it runs, else why not, e.g. "slow; --slow include to run"
+};
+
+/// The files of regressionFiles(paths, format), each with its verdict under `slow`. Without `slow` (no --slow
+/// flag), a slow scenario found in a folder is skipped and one named as a file runs (naming it asks for it).
+/// Only each file's `expect.slow` mark is read (markedSlow), so a skipped scenario's preferences and model are
+/// never loaded. Throws InputError for a bad mark, and when every file is skipped (a run that checks nothing must
+/// not pass).
+std::vector<RegressionFile> selectRegressionFiles(const std::vector<std::string>& paths, const sim::WorldFormat& format,
+                                                  std::optional<SlowScenarios> slow);
+
 /// A scenario file ready to run.
 struct RegressionCase {
     std::string file;
@@ -94,9 +115,13 @@ struct ScenarioReport {
     std::string file;
     std::vector<CheckResult> checks;
     double seconds = 0;
+    std::string skipped;  ///< why the file did not run (RegressionFile::skipped); then it has no checks
 
     std::size_t failures() const;
 };
+
+/// The report of a file that did not run, named after the file (its world is not read).
+ScenarioReport skippedReport(const RegressionFile& file);
 
 /// Compares what was observed with what the case expects: one check per model size, per policy value vector
 /// and outcome distribution, for the front and per validation. A case without expectations gives one failed
