@@ -64,10 +64,10 @@ set_tests_properties("regress: scenarios/" "regress: a perturbed copy fails with
                      "regress: --slow chooses the scenarios marked slow"
                      "regress: a bad --slow value or slow mark fails with exit code 2"
                      PROPERTIES TIMEOUT 900 LABELS regress)
-# The scale gardens of scenarios/scale/ (garden-32: about 1.5 minutes and 5 GB) are outside the default suite:
-# configure with -DPOPLAR_SLOW_TESTS=ON and run `ctest -L slow`.
-option(POPLAR_SLOW_TESTS "Register the slow regression of the scale gardens (scenarios/scale)" OFF)
+# The scenarios marked slow (`expect.slow: true`; garden-32: about 1.5 minutes and 5 GB) are outside the default
+# suite: configure with -DPOPLAR_SLOW_TESTS=ON and run `ctest -L slow`.
+option(POPLAR_SLOW_TESTS "Register the regression of the scenarios marked slow (poplar regress --slow only)" OFF)
 if(POPLAR_SLOW_TESTS)
-    add_test(NAME "regress: scenarios/scale/" COMMAND poplar -q regress ${PROJECT_SOURCE_DIR}/scenarios/scale)
-    set_tests_properties("regress: scenarios/scale/" PROPERTIES TIMEOUT 1800 LABELS "regress;slow")
+    add_test(NAME "regress: slow scenarios" COMMAND poplar -q regress --slow only ${PROJECT_SOURCE_DIR}/scenarios)
+    set_tests_properties("regress: slow scenarios" PROPERTIES TIMEOUT 1800 LABELS "regress;slow")
 endif()

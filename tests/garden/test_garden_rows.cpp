@@ -3,6 +3,8 @@
 // (those levelsOf computes from the stored rows) and bit-equal rows, on the shipped acyclic scenarios and on
 // random gardens with birds, obstacles, failures and rain; planning on it gives the stored product's outcomes,
 // bit-identically for 1 and 2 threads.
+#include <yaml-cpp/yaml.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -31,6 +33,14 @@ using poplar::sim::Scenario;
 namespace {
 
 const std::string kSource = POPLAR_SOURCE_DIR;
+
+/// Whether the regression suite marks a scenario slow (`expect.slow: true`, docs/regression.md): such a garden
+/// (garden-32: 5.6 M states) is too large to discover in a unit test.
+bool markedSlow(const std::filesystem::path& file) {
+    const YAML::Node root = YAML::LoadFile(file.string());
+    const YAML::Node expect = root["expect"];
+    return expect && expect["slow"] && expect["slow"].as<bool>();
+}
 
 /// Every state, label, name, level and row of `rows` is the stored MDP's.
 void checkSameMdp(const GardenRows& rows, const GardenMdp& garden) {
@@ -147,7 +157,7 @@ TEST_CASE("GardenRows: the shipped acyclic scenarios' MDPs, row by row", "[rows]
     for (const auto& entry : std::filesystem::directory_iterator(kSource + "/scenarios")) {
         const std::string name = entry.path().filename().string();
         if (entry.path().extension() == ".yaml" && name.find(".pdfa.") == std::string::npos &&
-            name.find(".prefs.") == std::string::npos)
+            name.find(".prefs.") == std::string::npos && !markedSlow(entry.path()))
             files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());

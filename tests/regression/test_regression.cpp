@@ -293,11 +293,17 @@ TEST_CASE("Regression: the folder scenarios/ holds the required scenarios and sk
     std::vector<std::string> names;
     for (const std::string& file : regressionFiles({repositoryPath("scenarios")}, kGardenFormat))
         names.push_back(fs::path(file).filename().string());
-    CHECK(names == std::vector<std::string>{"garden-16.yaml", "garden-bird-flower.yaml", "garden-charger-windy.yaml",
-                                            "garden-charger.yaml", "garden-hedge.yaml", "garden-large.yaml",
-                                            "garden-ltlf.yaml", "garden-mismatch.yaml", "garden-stochastic.yaml",
-                                            "garden-tiny.yaml", "garden-two-birds.yaml", "garden-windy.yaml",
-                                            "garden-world.yaml", "garden.yaml"});
+    CHECK(names == std::vector<std::string>{"garden-16.yaml", "garden-32.yaml", "garden-bird-flower.yaml",
+                                            "garden-charger-windy.yaml", "garden-charger.yaml", "garden-hedge.yaml",
+                                            "garden-large.yaml", "garden-ltlf.yaml", "garden-mismatch.yaml",
+                                            "garden-stochastic.yaml", "garden-tiny.yaml", "garden-two-birds.yaml",
+                                            "garden-windy.yaml", "garden-world.yaml", "garden.yaml"});
+    // garden-32 alone is marked slow: the default run leaves it out, `--slow only` runs it alone.
+    std::vector<std::string> slow;
+    for (const RegressionFile& f :
+         selectRegressionFiles({repositoryPath("scenarios")}, kGardenFormat, SlowScenarios::Only))
+        if (f.skipped.empty()) slow.push_back(fs::path(f.file).filename().string());
+    CHECK(slow == std::vector<std::string>{"garden-32.yaml"});
     // The windy gardens are expected to fail validation in the physics garden (and to pass on the model engine).
     for (const char* file : {"scenarios/garden-windy.yaml", "scenarios/garden-charger-windy.yaml"}) {
         const RegressionCase windy = loadRegressionCase(repositoryPath(file), kGardenFormat);

@@ -98,7 +98,7 @@ void weightedSolve(benchmark::State& state, const std::string& file) {
     sizeCounters(state, space);
 }
 
-const std::string kStochastic = "garden-stochastic.yaml", k16 = "garden-16.yaml", k32 = "scale/garden-32.yaml";
+const std::string kStochastic = "garden-stochastic.yaml", k16 = "garden-16.yaml", k32 = "garden-32.yaml";
 
 BENCHMARK_CAPTURE(gardenRows, garden_stochastic, kStochastic)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(gardenRows, garden_16, k16)->Unit(benchmark::kMillisecond);

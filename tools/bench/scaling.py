@@ -23,7 +23,7 @@ import tempfile
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SHIPPED = {"5x4": "scenarios/garden-stochastic.yaml", "16": "scenarios/garden-16.yaml",
-           "32": "scenarios/scale/garden-32.yaml"}
+           "32": "scenarios/garden-32.yaml"}
 
 
 def scenario_text(n):

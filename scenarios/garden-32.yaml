@@ -1,9 +1,10 @@
 # The 32 x 32 garden of issue 17 (docs/benchmarks.md, "Scale"): garden-16 (and garden.yaml) scaled up, battery 64,
 # one bird roaming a 4 x 4 block in the middle, two flowers of each kind spread over the grid. 5.6 M MDP states,
 # 22.0 M product states and 2.55 G product transitions: planned on the implicit product of the garden generated on
-# demand (GardenRows); the stored product would need about 50 GB. It lives in its own folder so that the default
-# regression run (`poplar regress scenarios`, ctest "regress: scenarios/") leaves it out: about 1.5 minutes and
-# 5 GB; ctest runs it when configured with -DPOPLAR_SLOW_TESTS=ON (`ctest -L slow`).
+# demand (GardenRows); the stored product would need about 50 GB. It is marked slow (`expect.slow`), so that the
+# default regression run (`poplar regress scenarios`, ctest "regress: scenarios/") leaves it out: about 1.5 minutes
+# and 5 GB. `poplar regress --slow only scenarios` (or naming this file) runs it; ctest does when configured with
+# -DPOPLAR_SLOW_TESTS=ON (`ctest -L slow`).
 name: garden-32
 garden:
   width: 32
@@ -20,8 +21,9 @@ bird:
            [15, 11], [16, 11], [17, 11], [18, 11],
            [15, 12], [16, 12], [17, 12], [18, 12]]
 rain: {start: [0.2, 0.4, 0.6, 0.8, 1.0], stop: [0.2, 0.4, 0.6, 0.8, 1.0]}
-preferences: ../garden.pdfa.yaml
+preferences: garden.pdfa.yaml
 expect:
+  slow: true
   model:
     mdp_states: 5567740
     mdp_transitions: 651825989
