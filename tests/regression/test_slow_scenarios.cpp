@@ -2,6 +2,7 @@
 // never loaded beyond its mark, how skipped files are reported, bad marks, and that --update keeps the mark.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
