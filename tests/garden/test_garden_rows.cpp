@@ -2,11 +2,14 @@
 // tests check against an independent enumerator of the spec: the same states, numbering, labels, names, levels
 // (those levelsOf computes from the stored rows) and bit-equal rows, on the shipped acyclic scenarios and on
 // random gardens with birds, obstacles, failures and rain; planning on it gives the stored product's outcomes,
-// bit-identically for 1 and 2 threads.
+// bit-identically for 1 and 2 threads. The states' discovery on 1, 2 and 3 threads numbers them as a textbook
+// breadth-first search over the rows does.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -80,6 +83,56 @@ void checkSameMdp(const GardenRows& rows, const GardenMdp& garden) {
                 same = r.successors[r.rowStart[k] + i] == succ[i] && r.probabilities[r.rowStart[k] + i] == prob[i];
         }
         mismatches += !same;
+    }
+    CHECK(mismatches == 0);
+}
+
+/// The states of `rows` other than s_bot are numbered in the order in which a breadth-first search from state 0
+/// reaches them, successors taken in row and entry order.
+void checkBreadthFirst(const GardenRows& rows) {
+    std::vector<bool> seen(rows.numStates(), false);
+    std::deque<StateId> queue{rows.initial()};
+    seen[rows.initial()] = true;
+    poplar::planner::RowScratch scratch;
+    StateId next = 0;  // the state the search should reach next
+    std::size_t misnumbered = 0;
+    while (!queue.empty()) {
+        const StateId s = queue.front();
+        queue.pop_front();
+        misnumbered += s != next++;
+        const poplar::planner::StateRows r = rows.rows(s, scratch);
+        for (std::uint32_t e = r.rowStart.front(); e < r.rowStart.back(); ++e) {
+            const StateId t = r.successors[e];
+            if (t == rows.terminal() || seen[t]) continue;
+            seen[t] = true;
+            queue.push_back(t);
+        }
+    }
+    CHECK(misnumbered == 0);
+    CHECK(next == rows.terminal());  // every state but s_bot reached
+}
+
+/// `a` and `b` have the same states in the same order, the same levels and sizes, and the same rows (of every
+/// `stride`-th state).
+void checkSameStates(const GardenRows& a, const GardenRows& b, StateId stride) {
+    REQUIRE(a.numStates() == b.numStates());
+    CHECK(a.numRows() == b.numRows());
+    CHECK(a.storedSize()->transitions == b.storedSize()->transitions);
+    std::size_t mismatches = 0;
+    for (StateId s = 0; s < a.terminal(); ++s) mismatches += !(a.state(s) == b.state(s));
+    CHECK(mismatches == 0);
+    REQUIRE((a.levels() == nullptr) == (b.levels() == nullptr));
+    if (a.levels()) {
+        CHECK(a.levels()->start == b.levels()->start);
+        CHECK(a.levels()->order == b.levels()->order);
+    }
+    poplar::planner::RowScratch scratchA, scratchB;
+    for (StateId s = 0; s < a.numStates(); s += stride) {
+        const poplar::planner::StateRows ra = a.rows(s, scratchA), rb = b.rows(s, scratchB);
+        const std::uint32_t begin = ra.rowStart.front(), end = ra.rowStart.back();
+        mismatches += !(std::ranges::equal(ra.actions, rb.actions) && std::ranges::equal(ra.rowStart, rb.rowStart) &&
+                        std::equal(ra.successors + begin, ra.successors + end, rb.successors + begin) &&
+                        std::equal(ra.probabilities + begin, ra.probabilities + end, rb.probabilities + begin));
     }
     CHECK(mismatches == 0);
 }
@@ -205,4 +258,32 @@ TEST_CASE("GardenRows: a garden whose index would exceed the memory limit is ref
     CHECK_THROWS_AS(GardenRows(sc, 1000), poplar::base::LimitError);
     CHECK_THROWS_WITH(GardenRows(sc, 1000),
                       Catch::Matchers::Contains("g.yaml:2") && Catch::Matchers::Contains("--max-memory"));
+}
+
+TEST_CASE("GardenRows: discovery on 1, 2 and 3 threads numbers random gardens' states breadth-first", "[rows]") {
+    for (std::uint64_t seed = 0; seed < 40; ++seed) {
+        CounterRng rng(seed, 17);
+        const Scenario sc = randomGarden(rng);
+        DYNAMIC_SECTION("seed " << seed) {
+            const GardenRows one(sc, UINT64_MAX, 1);
+            checkBreadthFirst(one);
+            for (std::size_t threads : {2, 3}) {
+                INFO(threads << " threads");
+                const GardenRows rows(sc, UINT64_MAX, threads);
+                checkBreadthFirst(rows);
+                checkSameStates(rows, one, 1);
+                checkSameMdp(rows, GardenMdp(sc, UINT64_MAX, threads));
+            }
+        }
+    }
+}
+
+TEST_CASE("GardenRows: discovery on 1, 2 and 3 threads numbers garden-16's states breadth-first", "[rows]") {
+    const Scenario sc = poplar::sim::loadScenario(kSource + "/scenarios/garden-16.yaml");
+    const GardenRows one(sc, UINT64_MAX, 1);
+    checkBreadthFirst(one);
+    for (std::size_t threads : {2, 3}) {
+        INFO(threads << " threads");
+        checkSameStates(GardenRows(sc, UINT64_MAX, threads), one, 101);
+    }
 }

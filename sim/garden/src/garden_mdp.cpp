@@ -14,8 +14,9 @@ using planner::StateId;
 
 bool GardenState::birdOnBee() const { return std::find(birds.begin(), birds.end(), bee) != birds.end(); }
 
-GardenMdp::GardenMdp(const Scenario& scenario, std::uint64_t maxBytes)
-    : space_(std::make_shared<const detail::GardenSpace>(scenario, UINT64_MAX)), mdp_(build(scenario, maxBytes)) {}
+GardenMdp::GardenMdp(const Scenario& scenario, std::uint64_t maxBytes, std::size_t threads)
+    : space_(std::make_shared<const detail::GardenSpace>(scenario, UINT64_MAX, threads)),
+      mdp_(build(scenario, maxBytes)) {}
 
 std::uint64_t GardenMdp::estimateBytes(std::uint64_t states, std::uint64_t rows, std::uint64_t transitions,
                                        std::uint64_t birds) {

@@ -31,8 +31,8 @@ planner::Levels gardenLevels(const detail::GardenSpace& space) {
 
 }  // namespace
 
-GardenRows::GardenRows(const Scenario& scenario, std::uint64_t maxBytes)
-    : scenario_(scenario), space_(std::make_unique<const detail::GardenSpace>(scenario_, maxBytes)) {
+GardenRows::GardenRows(const Scenario& scenario, std::uint64_t maxBytes, std::size_t threads)
+    : scenario_(scenario), space_(std::make_unique<const detail::GardenSpace>(scenario_, maxBytes, threads)) {
     if (supports(scenario_)) levels_ = gardenLevels(*space_);
 }
 

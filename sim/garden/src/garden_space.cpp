@@ -1,9 +1,12 @@
 #include "garden_space.h"
 
 #include <algorithm>
+#include <atomic>
+#include <utility>
 
 #include "poplar/base/errors.h"
 #include "poplar/base/memory_budget.h"
+#include "poplar/base/parallel.h"
 
 namespace poplar::sim::detail {
 
@@ -14,6 +17,9 @@ using planner::StateId;
 constexpr StateId kNoState = UINT32_MAX;
 // Largest dense index (4 bytes per entry).
 constexpr std::uint64_t kMaxKeys = std::uint64_t{1} << 24;
+// A generation of the discovery is split into at most this many chunks of at least kStatesPerChunk states (a
+// generation of fewer states is one chunk, explored on the calling thread).
+constexpr std::size_t kChunksPerGeneration = 64, kStatesPerChunk = 8;
 
 constexpr std::array<const char*, 7> kActionNames{"N", "S", "E", "W", "T", "stop", "C"};
 constexpr std::array<int, 4> kDx{0, 0, 1, -1};  // per move action N, S, E, W
@@ -138,7 +144,7 @@ StepTables::StepTables(const Scenario& sc, const std::vector<std::vector<int>>& 
     for (int j = 0; j < int(sc.rainStop.size()); ++j) weather_.push_back(weatherRow(true, sc.rainStop, j));
 }
 
-GardenSpace::GardenSpace(const Scenario& scenario, std::uint64_t maxBytes)
+GardenSpace::GardenSpace(const Scenario& scenario, std::uint64_t maxBytes, std::size_t threads)
     : width_(checked(scenario).width),
       height_(scenario.height),
       dryCount_(static_cast<int>(scenario.rainStart.size())),
@@ -153,10 +159,10 @@ GardenSpace::GardenSpace(const Scenario& scenario, std::uint64_t maxBytes)
     for (std::size_t a = 0; a < kActionNames.size(); ++a)
         if (a != kCharge || !scenario.chargers.empty()) actionNames_.emplace_back(kActionNames[a]);
     for (const FlowerKind& k : scenario.flowers) propositions_.push_back(k.name);
-    discover(scenario, maxBytes);
+    discover(scenario, maxBytes, threads);
 }
 
-void GardenSpace::discover(const Scenario& sc, std::uint64_t maxBytes) {
+void GardenSpace::discover(const Scenario& sc, std::uint64_t maxBytes, std::size_t threads) {
     // The dense index: one slot per (battery, bee cell, each bird's region cell, weather).
     std::vector<std::uint64_t> factors{std::uint64_t(battery_) + 1, std::uint64_t(width_) * height_};
     for (const auto& region : regions_) factors.push_back(region.size());
@@ -181,26 +187,75 @@ void GardenSpace::discover(const Scenario& sc, std::uint64_t maxBytes) {
                                    "the birds' regions or the battery");
     index_.assign(keys, kNoState);
 
-    // Breadth-first discovery of the reachable states, counting their rows and entries.
+    // Breadth-first discovery of the reachable states, counting their rows and entries: one generation (the
+    // states the previous one discovered) at a time.
     const GardenState start{sc.beeStart, sc.birdStarts(), Weather{false, 0}, sc.battery};
     keys_.push_back(key(start));
     index_[keys_[0]] = 0;
-    for (std::size_t i = 0; i < keys_.size(); ++i) {
-        std::uint32_t entries = 0;
-        forEachRowByKey(
-            digits(keys_[i]), [&](Action) { ++rows_; },
-            [&](std::uint64_t t, double) {
-                ++entries;
-                StateId& slot = index_[t];
-                if (slot == kNoState) {
-                    slot = static_cast<StateId>(keys_.size());
-                    keys_.push_back(t);
-                }
-            },
-            [&](double) { ++entries; });
-        entries_ += entries;
-        maxEntries_ = std::max(maxEntries_, entries);
+    for (std::size_t begin = 0, end = 1; begin < end; begin = end, end = keys_.size())
+        discoverGeneration(begin, end, threads);
+}
+
+void GardenSpace::discoverGeneration(std::size_t begin, std::size_t end, std::size_t threads) {
+    // The states [begin, end) are split into chunks explored in parallel. A state i claims each successor key
+    // whose slot holds kNoState or a higher claim by writing its claim end + (i - begin) there: claims lie above
+    // every id given so far, so they never replace one, and the lowest claim, the one left in the slot, is that
+    // of the first state to reach the key in breadth-first order. A state's claims that are still in place
+    // after all chunks are done are its new states, in the order in which it reached them: numbered in chunk
+    // order, they get the ids a sequential breadth-first search gives, for any number of threads.
+    struct Chunk {
+        std::vector<std::pair<std::uint64_t, StateId>> claims;  // (key, claim) in the order made
+        std::uint64_t rows = 0, entries = 0;
+        std::uint32_t maxEntries = 0;
+        std::size_t first = 0;  // the id of its first new state
+    };
+    const std::size_t count = end - begin;
+    std::vector<Chunk> chunks(std::clamp<std::size_t>(count / kStatesPerChunk, 1, kChunksPerGeneration));
+    base::forEachRange(count, chunks.size(), threads, [&](std::size_t k, std::size_t from, std::size_t to) {
+        Chunk& c = chunks[k];
+        for (std::size_t i = begin + from; i < begin + to; ++i) {
+            const auto claim = static_cast<StateId>(end + (i - begin));
+            std::uint32_t entries = 0;
+            forEachRowByKey(
+                digits(keys_[i]), [&](Action) { ++c.rows; },
+                [&](std::uint64_t t, double) {
+                    ++entries;
+                    std::atomic_ref<StateId> slot(index_[t]);
+                    for (StateId seen = slot.load(std::memory_order_relaxed); seen > claim;)
+                        if (slot.compare_exchange_weak(seen, claim, std::memory_order_relaxed)) {
+                            c.claims.emplace_back(t, claim);
+                            break;
+                        }
+                },
+                [&](double) { ++entries; });
+            c.entries += entries;
+            c.maxEntries = std::max(c.maxEntries, entries);
+        }
+    });
+    // Each chunk keeps the claims still in place (a state claims a key at most once: a second try finds its own
+    // claim or a lower one), then numbers them.
+    auto eachChunk = [&](auto&& fn) {
+        base::forEachRange(chunks.size(), chunks.size(), threads,
+                           [&](std::size_t k, std::size_t, std::size_t) { fn(chunks[k]); });
+    };
+    eachChunk([&](Chunk& c) {
+        std::erase_if(c.claims, [&](const auto& claim) { return index_[claim.first] != claim.second; });
+    });
+    std::size_t next = end;
+    for (Chunk& c : chunks) {
+        c.first = next;
+        next += c.claims.size();
+        rows_ += c.rows;
+        entries_ += c.entries;
+        maxEntries_ = std::max(maxEntries_, c.maxEntries);
     }
+    keys_.resize(next);
+    eachChunk([&](Chunk& c) {
+        for (std::size_t j = 0; j < c.claims.size(); ++j) {
+            keys_[c.first + j] = c.claims[j].first;
+            index_[c.claims[j].first] = static_cast<StateId>(c.first + j);
+        }
+    });
 }
 
 Digits GardenSpace::digits(std::uint64_t k) const {

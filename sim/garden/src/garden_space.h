@@ -89,9 +89,10 @@ class StepTables {
 // battery by one, so the states of one battery level are one range of ids.
 class GardenSpace {
   public:
-    // Discovers the reachable states. Throws LimitError at the scenario's `garden:` line when the abstract state
-    // space is too large to index, or when the index and the per-state arrays would exceed `maxBytes`.
-    GardenSpace(const Scenario& scenario, std::uint64_t maxBytes);
+    // Discovers the reachable states on up to `threads` threads (the numbering does not depend on it). Throws
+    // LimitError at the scenario's `garden:` line when the abstract state space is too large to index, or when the
+    // index and the per-state arrays would exceed `maxBytes`.
+    GardenSpace(const Scenario& scenario, std::uint64_t maxBytes, std::size_t threads);
 
     // The bytes per abstract state (dense key) and per reachable state this space takes at most.
     static constexpr std::uint64_t kBytesPerKey = sizeof(planner::StateId);
@@ -145,7 +146,8 @@ class GardenSpace {
     std::uint64_t key(const GardenState& s) const;  // s must be in range (see inRange)
     GardenState decode(std::uint64_t key) const;
     bool inRange(const GardenState& s) const;
-    void discover(const Scenario& sc, std::uint64_t maxBytes);
+    void discover(const Scenario& sc, std::uint64_t maxBytes, std::size_t threads);
+    void discoverGeneration(std::size_t begin, std::size_t end, std::size_t threads);
 
     int width_ = 0, height_ = 0, dryCount_ = 0, rainCount_ = 0, battery_ = 0;
     std::vector<std::vector<int>> regionIndex_;  // per bird, per cell (x + width * y): index in its region or -1

@@ -4,6 +4,7 @@
 /// S, E, W, T, C, stop; hiding; battery; weather; labels; several birds, obstacles, chargers, failures), reachable
 /// part only.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -46,10 +47,11 @@ struct GardenState {
 /// garden has chargers, C. With chargers the MDP has cycles (charging restores the battery).
 class GardenMdp {
   public:
-    /// Builds the reachable MDP of `scenario` (bee.intended is the planner's actuation probability). Throws
-    /// LimitError at the scenario's `garden:` line when its abstract state space is too large to index, or when
-    /// the MDP, counted before it is allocated, would take more than `maxBytes` (estimateBytes).
-    explicit GardenMdp(const Scenario& scenario, std::uint64_t maxBytes = UINT64_MAX);
+    /// Builds the reachable MDP of `scenario` (bee.intended is the planner's actuation probability), discovering
+    /// its states on up to `threads` threads (the MDP does not depend on it). Throws LimitError at the scenario's
+    /// `garden:` line when its abstract state space is too large to index, or when the MDP, counted before it is
+    /// allocated, would take more than `maxBytes` (estimateBytes).
+    explicit GardenMdp(const Scenario& scenario, std::uint64_t maxBytes = UINT64_MAX, std::size_t threads = 1);
 
     /// The bytes an MDP of these sizes with `birds` birds takes: the sparse model, a label and a state name per
     /// state (and, with several birds, the state's bird cells).

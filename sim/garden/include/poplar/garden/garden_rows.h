@@ -8,6 +8,7 @@
 /// (poplar/product/product_space.h) for gardens without chargers; a garden with chargers has cycles and levels()
 /// is nullptr.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -26,10 +27,11 @@ class GardenRows final : public planner::MdpRows {
     /// implicit product can plan on it.
     static bool supports(const Scenario& scenario) { return scenario.chargers.empty(); }
 
-    /// Discovers the reachable states of `scenario` as GardenMdp does. Throws LimitError at the scenario's
-    /// `garden:` line when its abstract state space is too large to index, or when the index and the per-state
-    /// arrays could take more than `maxBytes`.
-    explicit GardenRows(const Scenario& scenario, std::uint64_t maxBytes = UINT64_MAX);
+    /// Discovers the reachable states of `scenario` as GardenMdp does, on up to `threads` threads (the states,
+    /// their numbering and the levels do not depend on it). Throws LimitError at the scenario's `garden:` line when
+    /// its abstract state space is too large to index, or when the index and the per-state arrays could take more
+    /// than `maxBytes`.
+    explicit GardenRows(const Scenario& scenario, std::uint64_t maxBytes = UINT64_MAX, std::size_t threads = 1);
     ~GardenRows() override;
 
     planner::StateId numStates() const override;
