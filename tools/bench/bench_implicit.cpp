@@ -1,8 +1,8 @@
 // The implicit product on gardens of growing size (docs/benchmarks.md, "Scale"): discovering the garden MDP's
-// states (GardenRows: rows generated on demand, never stored), exploring the product (ProductSpace), the solver's
-// set-up (the dominance reduction, reading every product row once from the generated MDP rows) on 1 and 2 threads,
-// and one weighted solve. Counters: model sizes, rates and peak_MB (the process's peak resident set so far; run
-// one benchmark per process, with --benchmark_filter, to attribute it).
+// states (GardenRows: rows generated on demand, never stored), exploring the product (ProductSpace) and the
+// solver's set-up (the dominance reduction, reading every product row once from the generated MDP rows), each on 1
+// and 2 threads, and one weighted solve. Counters: model sizes, rates and peak_MB (the process's peak resident set
+// so far; run one benchmark per process, with --benchmark_filter, to attribute it).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -60,10 +60,11 @@ benchmark::Counter transitionRate(const planner::ProductSpace& space) {
                               benchmark::Counter::kIsIterationInvariantRate);
 }
 
-/// The garden MDP's reachable states, discovered (no rows stored).
+/// The garden MDP's reachable states, discovered (no rows stored) on range(0) threads.
 void gardenRows(benchmark::State& state, const std::string& file) {
     const sim::Scenario scenario = sim::loadScenario(POPLAR_SOURCE_DIR "/scenarios/" + file);
-    for (auto _ : state) benchmark::DoNotOptimize(sim::GardenRows(scenario).numStates());
+    const auto threads = static_cast<std::size_t>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(sim::GardenRows(scenario, UINT64_MAX, threads).numStates());
     state.counters["peak_MB"] = peakMb();
 }
 
@@ -100,9 +101,9 @@ void weightedSolve(benchmark::State& state, const std::string& file) {
 
 const std::string kStochastic = "garden-stochastic.yaml", k16 = "garden-16.yaml", k32 = "garden-32.yaml";
 
-BENCHMARK_CAPTURE(gardenRows, garden_stochastic, kStochastic)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(gardenRows, garden_16, k16)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(gardenRows, garden_32, k32)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(gardenRows, garden_stochastic, kStochastic)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(gardenRows, garden_16, k16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(gardenRows, garden_32, k32)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(productSpace, garden_stochastic, kStochastic)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(productSpace, garden_16, k16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(productSpace, garden_32, k32)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);

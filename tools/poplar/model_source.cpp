@@ -7,6 +7,7 @@
 #include "poplar/base/memory_budget.h"
 #include "poplar/io/preferences.h"
 #include "poplar/io/prism_io.h"
+#include "poplar/rollout/threads.h"
 
 namespace poplar::cli {
 
@@ -55,13 +56,15 @@ double timed(Build&& build) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Builds the scenario's garden MDP, stored or generated, and times it.
+// Builds the scenario's garden MDP, stored or generated, and times it; its states are discovered on the
+// planner's threads (one per core, as makeRequest gives the product and the solver).
 void buildGarden(LoadedModel& m, GardenModel how) {
+    const auto threads = static_cast<std::size_t>(sim::defaultThreads());
     m.mdpSeconds = timed([&] {
         if (how == GardenModel::generated && sim::GardenRows::supports(*m.scenario))
-            m.gardenRows = std::make_unique<sim::GardenRows>(*m.scenario, m.memoryBudget);
+            m.gardenRows = std::make_unique<sim::GardenRows>(*m.scenario, m.memoryBudget, threads);
         else
-            m.garden = std::make_unique<sim::GardenMdp>(*m.scenario, m.memoryBudget);
+            m.garden = std::make_unique<sim::GardenMdp>(*m.scenario, m.memoryBudget, threads);
     });
 }
 
