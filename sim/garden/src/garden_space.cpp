@@ -212,7 +212,7 @@ void GardenSpace::discoverGeneration(std::size_t begin, std::size_t end, std::si
     const std::size_t count = end - begin;
     std::vector<Chunk> chunks(std::clamp<std::size_t>(count / kStatesPerChunk, 1, kChunksPerGeneration));
     base::forEachRange(count, chunks.size(), threads, [&](std::size_t k, std::size_t from, std::size_t to) {
-        Chunk& c = chunks[k];
+        Chunk c;  // filled here, not in place: neighbouring chunks share cache lines
         for (std::size_t i = begin + from; i < begin + to; ++i) {
             const auto claim = static_cast<StateId>(end + (i - begin));
             std::uint32_t entries = 0;
@@ -231,6 +231,7 @@ void GardenSpace::discoverGeneration(std::size_t begin, std::size_t end, std::si
             c.entries += entries;
             c.maxEntries = std::max(c.maxEntries, entries);
         }
+        chunks[k] = std::move(c);
     });
     // Each chunk keeps the claims still in place (a state claims a key at most once: a second try finds its own
     // claim or a lower one), then numbers them.
