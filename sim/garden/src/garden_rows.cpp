@@ -1,5 +1,8 @@
 #include "poplar/garden/garden_rows.h"
 
+#include <algorithm>
+#include <ranges>
+
 #include "garden_space.h"
 
 namespace poplar::sim {
@@ -17,11 +20,13 @@ planner::Levels gardenLevels(const detail::GardenSpace& space) {
     levels.order.reserve(space.numStates() + 1);
     levels.order.push_back(space.terminal());
     levels.start.push_back(1);
+    const auto ids = std::views::iota(StateId{0}, space.numStates());
     StateId end = space.numStates();
     while (end > 0) {
-        StateId begin = end;
+        // The batteries fall with the id: the level's first state by bisection.
         const int battery = space.battery(end - 1);
-        while (begin > 0 && space.battery(begin - 1) == battery) --begin;
+        const StateId begin = *std::ranges::partition_point(ids.begin(), ids.begin() + end,
+                                                            [&](StateId s) { return space.battery(s) > battery; });
         for (StateId s = begin; s < end; ++s) levels.order.push_back(s);
         levels.start.push_back(levels.order.size());
         end = begin;
