@@ -142,6 +142,17 @@ StepTables::StepTables(const Scenario& sc, const std::vector<std::vector<int>>& 
     };
     for (int k = 0; k < dryCount; ++k) weather_.push_back(weatherRow(false, sc.rainStart, k));
     for (int j = 0; j < int(sc.rainStop.size()); ++j) weather_.push_back(weatherRow(true, sc.rainStop, j));
+    // The least product of a step's probabilities, bounded below by the product of each table's least
+    // probability; far above the smallest normal double, so that no rounding makes a product 0.
+    auto least = [](const auto& table) {
+        double out = 1.0;
+        for (const auto& outcomes : table)
+            for (const auto& o : outcomes) out = std::min(out, o.probability);
+        return out;
+    };
+    double bound = survival_ * least(bee_) * least(weather_);
+    for (const auto& table : birds_) bound *= least(table);
+    complete_ = bound > 1e-300;
 }
 
 GardenSpace::GardenSpace(const Scenario& scenario, std::uint64_t maxBytes, std::size_t threads)
@@ -213,21 +224,19 @@ void GardenSpace::discoverGeneration(std::size_t begin, std::size_t end, std::si
     std::vector<Chunk> chunks(std::clamp<std::size_t>(count / kStatesPerChunk, 1, kChunksPerGeneration));
     base::forEachRange(count, chunks.size(), threads, [&](std::size_t k, std::size_t from, std::size_t to) {
         Chunk c;  // filled here, not in place: neighbouring chunks share cache lines
+        std::vector<std::uint64_t> cells;
         for (std::size_t i = begin + from; i < begin + to; ++i) {
             const auto claim = static_cast<StateId>(end + (i - begin));
-            std::uint32_t entries = 0;
-            forEachRowByKey(
-                digits(keys_[i]), [&](Action) { ++c.rows; },
+            const std::uint32_t entries = forEachSuccessorKey(
+                digits(keys_[i]), cells, [&](Action) { ++c.rows; },
                 [&](std::uint64_t t, double) {
-                    ++entries;
                     std::atomic_ref<StateId> slot(index_[t]);
                     for (StateId seen = slot.load(std::memory_order_relaxed); seen > claim;)
                         if (slot.compare_exchange_weak(seen, claim, std::memory_order_relaxed)) {
                             c.claims.emplace_back(t, claim);
                             break;
                         }
-                },
-                [&](double) { ++entries; });
+                });
             c.entries += entries;
             c.maxEntries = std::max(c.maxEntries, entries);
         }

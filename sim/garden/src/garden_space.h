@@ -3,6 +3,7 @@
 // state, the tabulated independent parts of a step (bee, birds, weather), and the reachable abstract states
 // numbered in breadth-first order from the start state, with the rows of each state generated from the tables.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -52,18 +53,50 @@ class StepTables {
         const bool stays = a == kStay || a == kCharge;
         const std::span<const Outcome<int>> bee =
             stays ? std::span<const Outcome<int>>(stay) : bee_[std::size_t(s.bee) * 4 + a];
-        const auto& weather = weather_[std::size_t(s.weather)];
         const auto battery = std::uint64_t(a == kCharge ? full_ : s.battery - 1);
-        for (const auto& b : bee)
-            forEachBirds(s, 0, std::uint64_t(b.value), b.probability, [&](std::uint64_t code, double p) {
-                for (const auto& w : weather) {
-                    const double q = p * w.probability * survival_;
-                    if (q > 0) emit(battery * layer_ + code * weatherValues_ + std::uint64_t(w.value), q);
-                }
-            });
+        for (const auto& b : bee) forEachOutcome(s, battery, b, emit);
+    }
+
+    // Whether no product of probabilities in forEachSuccessor can be 0, so that every step yields every
+    // combination of the bee's, the birds' and the weather's outcomes.
+    bool complete() const { return complete_; }
+
+    // With complete(): the number of successors of s under a move, T or C, calling emit(successor key,
+    // probability) for those whose battery and bee cell are not in `seen` yet (and adding them there): over the
+    // rows of a state, each successor once, in the order in which forEachSuccessor first yields it.
+    template <class Emit>
+    std::uint32_t forEachNewSuccessor(const Digits& s, Action a, std::vector<std::uint64_t>& seen, Emit&& emit) const {
+        const Outcome<int> stay[] = {{s.bee, 1.0}};
+        const bool stays = a == kStay || a == kCharge;
+        const std::span<const Outcome<int>> bee =
+            stays ? std::span<const Outcome<int>>(stay) : bee_[std::size_t(s.bee) * 4 + a];
+        const auto battery = std::uint64_t(a == kCharge ? full_ : s.battery - 1);
+        for (const auto& b : bee) {
+            const std::uint64_t cell = battery * layer_ + std::uint64_t(b.value);  // distinct per (battery, cell)
+            if (std::find(seen.begin(), seen.end(), cell) != seen.end()) continue;
+            seen.push_back(cell);
+            forEachOutcome(s, battery, b, emit);
+        }
+        auto combinations = static_cast<std::uint32_t>(weather_[std::size_t(s.weather)].size() * bee.size());
+        for (std::size_t i = 0; i < birds_.size(); ++i)
+            combinations *= static_cast<std::uint32_t>(birds_[i][std::size_t(s.birds[i])].size());
+        return combinations;
     }
 
   private:
+    // The successors with the bee's outcome b and `battery`: each joint move of the birds in order, and for each
+    // the weather's outcomes.
+    template <class Emit>
+    void forEachOutcome(const Digits& s, std::uint64_t battery, const Outcome<int>& b, Emit&& emit) const {
+        const auto& weather = weather_[std::size_t(s.weather)];
+        forEachBirds(s, 0, std::uint64_t(b.value), b.probability, [&](std::uint64_t code, double p) {
+            for (const auto& w : weather) {
+                const double q = p * w.probability * survival_;
+                if (q > 0) emit(battery * layer_ + code * weatherValues_ + std::uint64_t(w.value), q);
+            }
+        });
+    }
+
     // The key prefix and probability of every joint move of birds i, i + 1, ... (bird i slowest).
     template <class Emit>
     void forEachBirds(const Digits& s, std::size_t i, std::uint64_t code, double p, Emit&& emit) const {
@@ -77,7 +110,8 @@ class StepTables {
 
     std::uint64_t weatherValues_, layer_;  // weather values; keys per battery level
     int full_;
-    double survival_;                                            // 1 - bee.failure
+    double survival_;  // 1 - bee.failure
+    bool complete_;
     std::vector<std::uint64_t> radix_;                           // per bird, its region's size
     std::vector<std::vector<Outcome<int>>> bee_;                 // [cell * 4 + move action]
     std::vector<std::vector<std::vector<Outcome<int>>>> birds_;  // [bird][region index]
@@ -128,6 +162,32 @@ class GardenSpace {
     }
 
   private:
+    // onRow(action) for each row of d, and onKey(successor key, probability) for each of its successors other
+    // than s_bot, once or more, in the order in which forEachRowByKey first yields them; returns the number of
+    // entries of the rows. `seen` is scratch.
+    template <class OnRow, class OnKey>
+    std::uint32_t forEachSuccessorKey(const Digits& d, std::vector<std::uint64_t>& seen, OnRow&& onRow,
+                                      OnKey&& onKey) const {
+        std::uint32_t entries = 0;
+        if (!steps_.complete()) {  // some entries are left out: count them one by one
+            forEachRowByKey(
+                d, onRow,
+                [&](std::uint64_t t, double p) {
+                    ++entries;
+                    onKey(t, p);
+                },
+                [&](double) { ++entries; });
+            return entries;
+        }
+        seen.clear();
+        for (Action a : actions(d)) {
+            onRow(a);
+            if (a != kStop) entries += steps_.forEachNewSuccessor(d, a, seen, onKey);
+            entries += a == kStop || failure_ > 0;  // s_bot
+        }
+        return entries;
+    }
+
     template <class OnRow, class OnKey, class OnTerminal>
     void forEachRowByKey(const Digits& d, OnRow&& onRow, OnKey&& onKey, OnTerminal&& onTerminal) const {
         for (Action a : actions(d)) {
