@@ -11,6 +11,7 @@
 #include <cmath>
 #include <deque>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -261,10 +262,13 @@ TEST_CASE("GardenRows: a garden whose index would exceed the memory limit is ref
 }
 
 TEST_CASE("GardenRows: discovery on 1, 2 and 3 threads numbers random gardens' states breadth-first", "[rows]") {
-    for (std::uint64_t seed = 0; seed < 40; ++seed) {
-        CounterRng rng(seed, 17);
-        const Scenario sc = randomGarden(rng);
-        DYNAMIC_SECTION("seed " << seed) {
+    for (std::uint64_t seed = 0; seed < 80; ++seed) {
+        CounterRng rng(seed / 2, 17);
+        Scenario sc = randomGarden(rng);
+        // Every other garden starts rain with the least positive double: some products of probabilities round to
+        // 0, and the rows leave those entries out.
+        if (seed % 2 == 1) sc.rainStart[0] = std::numeric_limits<double>::denorm_min();
+        DYNAMIC_SECTION("seed " << seed / 2 << (seed % 2 ? ", rain start 5e-324" : "")) {
             const GardenRows one(sc, UINT64_MAX, 1);
             checkBreadthFirst(one);
             for (std::size_t threads : {2, 3}) {
