@@ -50,10 +50,8 @@ class StepTables {
     template <class Emit>
     void forEachSuccessor(const Digits& s, Action a, Emit&& emit) const {
         const Outcome<int> stay[] = {{s.bee, 1.0}};
-        const bool stays = a == kStay || a == kCharge;
-        const std::span<const Outcome<int>> bee =
-            stays ? std::span<const Outcome<int>>(stay) : bee_[std::size_t(s.bee) * 4 + a];
-        const auto battery = std::uint64_t(a == kCharge ? full_ : s.battery - 1);
+        const std::span<const Outcome<int>> bee = beeOutcomes(s, a, stay);
+        const std::uint64_t battery = batteryAfter(s, a);
         for (const auto& b : bee) forEachOutcome(s, battery, b, emit);
     }
 
@@ -67,10 +65,8 @@ class StepTables {
     template <class Emit>
     std::uint32_t forEachNewSuccessor(const Digits& s, Action a, std::vector<std::uint64_t>& seen, Emit&& emit) const {
         const Outcome<int> stay[] = {{s.bee, 1.0}};
-        const bool stays = a == kStay || a == kCharge;
-        const std::span<const Outcome<int>> bee =
-            stays ? std::span<const Outcome<int>>(stay) : bee_[std::size_t(s.bee) * 4 + a];
-        const auto battery = std::uint64_t(a == kCharge ? full_ : s.battery - 1);
+        const std::span<const Outcome<int>> bee = beeOutcomes(s, a, stay);
+        const std::uint64_t battery = batteryAfter(s, a);
         for (const auto& b : bee) {
             const std::uint64_t cell = battery * layer_ + std::uint64_t(b.value);  // distinct per (battery, cell)
             if (std::find(seen.begin(), seen.end(), cell) != seen.end()) continue;
@@ -84,6 +80,15 @@ class StepTables {
     }
 
   private:
+    // The bee's outcomes under a: `stay` (its own cell) under T and C.
+    std::span<const Outcome<int>> beeOutcomes(const Digits& s, Action a, std::span<const Outcome<int>> stay) const {
+        return a == kStay || a == kCharge ? stay : std::span<const Outcome<int>>(bee_[std::size_t(s.bee) * 4 + a]);
+    }
+    // The battery after a step of a: full after C, one lower after the others.
+    std::uint64_t batteryAfter(const Digits& s, Action a) const {
+        return std::uint64_t(a == kCharge ? full_ : s.battery - 1);
+    }
+
     // The successors with the bee's outcome b and `battery`: each joint move of the birds in order, and for each
     // the weather's outcomes.
     template <class Emit>
