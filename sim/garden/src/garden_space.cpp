@@ -218,7 +218,6 @@ void GardenSpace::discoverGeneration(std::size_t begin, std::size_t end, std::si
         std::vector<std::pair<std::uint64_t, StateId>> claims;  // (key, claim) in the order made
         std::uint64_t rows = 0, entries = 0;
         std::uint32_t maxEntries = 0;
-        std::size_t first = 0;  // the id of its first new state
     };
     const std::size_t count = end - begin;
     std::vector<Chunk> chunks(std::clamp<std::size_t>(count / kStatesPerChunk, 1, kChunksPerGeneration));
@@ -242,30 +241,19 @@ void GardenSpace::discoverGeneration(std::size_t begin, std::size_t end, std::si
         }
         chunks[k] = std::move(c);
     });
-    // Each chunk keeps the claims still in place (a state claims a key at most once: a second try finds its own
-    // claim or a lower one), then numbers them.
-    auto eachChunk = [&](auto&& fn) {
-        base::forEachRange(chunks.size(), chunks.size(), threads,
-                           [&](std::size_t k, std::size_t, std::size_t) { fn(chunks[k]); });
-    };
-    eachChunk([&](Chunk& c) {
+    // The claims still in place, numbered in chunk order (a state claims a key at most once: a second try finds
+    // its own claim or a lower one). Few and cheap: on the calling thread, with no more threads to wait for.
+    for (Chunk& c : chunks)
         std::erase_if(c.claims, [&](const auto& claim) { return index_[claim.first] != claim.second; });
-    });
-    std::size_t next = end;
-    for (Chunk& c : chunks) {
-        c.first = next;
-        next += c.claims.size();
+    for (const Chunk& c : chunks) {
+        for (const auto& claim : c.claims) {
+            index_[claim.first] = static_cast<StateId>(keys_.size());
+            keys_.push_back(claim.first);
+        }
         rows_ += c.rows;
         entries_ += c.entries;
         maxEntries_ = std::max(maxEntries_, c.maxEntries);
     }
-    keys_.resize(next);
-    eachChunk([&](Chunk& c) {
-        for (std::size_t j = 0; j < c.claims.size(); ++j) {
-            keys_[c.first + j] = c.claims[j].first;
-            index_[c.claims[j].first] = static_cast<StateId>(c.first + j);
-        }
-    });
 }
 
 Digits GardenSpace::digits(std::uint64_t k) const {
