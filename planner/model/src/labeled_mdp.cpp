@@ -7,6 +7,16 @@
 
 namespace poplar::planner {
 
+std::uint64_t LabeledMdp::bytes() const {
+    std::uint64_t out = SparseModel::kBytesPerState * (std::uint64_t{model_.numStates()} + 1) +
+                        SparseModel::kBytesPerRow * model_.numRows() +
+                        SparseModel::kBytesPerEntry * model_.numTransitions() + labels_.capacity() * sizeof(Label) +
+                        stateNames_.capacity() * sizeof(std::string);
+    for (const std::string& name : stateNames_)
+        if (name.capacity() > std::string().capacity()) out += name.capacity() + 1;  // beyond the inline buffer
+    return out;
+}
+
 namespace {
 
 void validate(const SparseModel& m, const std::vector<std::string>& props, const std::vector<Label>& labels,

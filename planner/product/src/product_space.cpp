@@ -62,7 +62,9 @@ void ProductSpace::explore(const ProductOptions& options) {
     // Level by level from the top: a state's mask is complete once every level above it is done.
     std::atomic<std::uint64_t> states{0}, mdpTransitions{0}, rows{0}, transitions{0};
     std::size_t done = 0;
+    levelTransitions_.assign(levels_->numLevels(), 0);
     for (std::size_t level = levels_->numLevels(); level-- > 0;) {
+        const std::uint64_t before = transitions.load();
         const std::size_t begin = levels_->start[level], count = levels_->start[level + 1] - begin;
         base::forEachRange(count, kChunksPerLevel, options.threads, [&](std::size_t, std::size_t from, std::size_t to) {
             RowScratch scratch;
@@ -97,6 +99,7 @@ void ProductSpace::explore(const ProductOptions& options) {
             rows += localRows;
             transitions += localTransitions;
         });
+        levelTransitions_[level] = transitions.load() - before;
         done += count;
         if (options.progress) options.progress(done, mdp_->numStates());
     }
@@ -166,6 +169,12 @@ void ProductSpace::forEachLevelUp(std::size_t threads, std::size_t chunks, const
         });
         levelDone(level);
     }
+}
+
+std::uint64_t ProductSpace::bytes() const {
+    return perMdp_.capacity() * sizeof(PerMdpState) + levelRange_.capacity() * sizeof(StateRange) +
+           levelTransitions_.capacity() * sizeof(std::uint64_t) + mdpState_.capacity() * sizeof(StateId) +
+           pdfaState_.capacity() * sizeof(std::uint32_t) + groupStart_.capacity() * sizeof(RowId);
 }
 
 std::string ProductSpace::stateName(StateId x) const {

@@ -92,6 +92,8 @@ std::optional<planner::MdpSize> GardenRows::storedSize() const {
 
 std::uint64_t GardenRows::numRows() const { return space_->numRows(); }
 
+std::uint64_t GardenRows::bytes() const { return space_->bytes() + (levels_ ? levels_->bytes() : 0); }
+
 std::optional<StateId> GardenRows::find(const GardenState& s) const { return space_->find(s); }
 
 GardenState GardenRows::state(StateId s) const {

@@ -137,6 +137,10 @@ class GardenSpace {
     static constexpr std::uint64_t kBytesPerKey = sizeof(planner::StateId);
     static constexpr std::uint64_t kBytesPerState = sizeof(std::uint64_t);
 
+    // The bytes of the index and the keys.
+    std::uint64_t bytes() const {
+        return index_.capacity() * sizeof(planner::StateId) + keys_.capacity() * sizeof(std::uint64_t);
+    }
     // The non-terminal states; the termination state's id.
     planner::StateId numStates() const { return static_cast<planner::StateId>(keys_.size()); }
     planner::StateId terminal() const { return numStates(); }

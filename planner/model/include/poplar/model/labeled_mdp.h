@@ -34,6 +34,8 @@ class LabeledMdp {
     /// A readable name of state s (from the model's source, or its index).
     std::string stateName(StateId s) const;
     const std::vector<std::string>& stateNames() const { return stateNames_; }
+    /// The bytes of its arrays (the sparse model, labels and state names), for memory budgets.
+    std::uint64_t bytes() const;
 
   private:
     SparseModel model_;

@@ -73,6 +73,8 @@ class MdpRows {
     /// The number of states and transitions that plan.json reports: for a stored model all of them; empty when
     /// the source means its reachable part (the product's construction then counts it).
     virtual std::optional<MdpSize> storedSize() const = 0;
+    /// The bytes the MDP keeps in memory (its arrays and levels), for memory budgets.
+    virtual std::uint64_t bytes() const = 0;
 };
 
 /// A LabeledMdp as an MdpRows: its rows are spans into its arrays. Levels are computed once (longest path to
@@ -94,6 +96,7 @@ class StoredMdpRows final : public MdpRows {
     std::optional<MdpSize> storedSize() const override {
         return MdpSize{mdp_.numStates(), mdp_.model().numTransitions()};
     }
+    std::uint64_t bytes() const override { return mdp_.bytes() + (levels_ ? levels_->bytes() : 0); }
 
   private:
     const LabeledMdp& mdp_;

@@ -27,6 +27,8 @@ struct Levels {
 
     std::size_t numLevels() const { return start.size() - 1; }
     StateId state(std::size_t position) const { return order.empty() ? StateId(position) : order[position]; }
+    /// The bytes of its arrays.
+    std::uint64_t bytes() const { return order.capacity() * sizeof(StateId) + start.capacity() * sizeof(std::size_t); }
 };
 
 /// The levels of an acyclic model (level 0: the states without rows; otherwise one more than the highest level

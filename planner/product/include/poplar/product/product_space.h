@@ -69,6 +69,10 @@ class ProductSpace {
     /// The MDP's levels; product level l holds the product states of the MDP states of level l.
     const Levels& levels() const { return *levels_; }
     StateRange levelRange(std::size_t level) const { return levelRange_[level]; }
+    /// The product transitions of the product states of level `level`.
+    std::uint64_t levelTransitions(std::size_t level) const { return levelTransitions_[level]; }
+    /// The bytes of the space's arrays.
+    std::uint64_t bytes() const;
 
     /// The product successors of the product state (s, q) with MDP rows `rows` (those of s): out[e] for the e-th
     /// entry of the rows, in order.
@@ -103,6 +107,7 @@ class ProductSpace {
     };
     std::vector<PerMdpState> perMdp_;
     std::vector<StateRange> levelRange_;
+    std::vector<std::uint64_t> levelTransitions_;
     std::vector<StateId> mdpState_;
     std::vector<std::uint32_t> pdfaState_;
     std::vector<RowId> groupStart_{0};

@@ -46,6 +46,8 @@ class GardenRows final : public planner::MdpRows {
     std::string stateName(planner::StateId s) const override;
     /// Every state is reachable: all states and transitions.
     std::optional<planner::MdpSize> storedSize() const override;
+    /// The index, the keys and the levels.
+    std::uint64_t bytes() const override;
     /// The number of choices (rows) of all states.
     std::uint64_t numRows() const;
 
