@@ -265,6 +265,7 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
     std::vector<std::vector<double>> unit;  // their unit weights
     for (std::size_t i = 0; i < n; ++i)
         if (!solver.structurallyConstant()[i]) open.push_back(i), unit.emplace_back(n, 0.0), unit.back()[i] = 1.0;
+    solver.countResults(unit.size());
     std::vector<WeightedResult> maximisers = solver.solveMany(unit);
     front.solves += maximisers.size();
     std::vector<ObjectiveRange> ranges(  // over the maximisers' values
@@ -357,6 +358,7 @@ Front computeFront(const WeightedSolver& solver, const FrontOptions& options) {
                 if (result.value.empty()) return;
                 std::vector<double> v = project(result.value, front.freeObjectives);
                 if (dot(weights[b], v) - ls.surface(weights[b]) <= options.epsilon) return;
+                solver.countResults(1);
                 found.push_back(std::move(result));
                 ls.add(v);
                 added.push_back(std::move(v));

@@ -6,6 +6,7 @@
 #include <new>
 
 #include "poplar/base/errors.h"
+#include "poplar/base/memory_ledger.h"
 #include "poplar/product/orders.h"
 
 namespace poplar::planner {
@@ -51,8 +52,11 @@ WeightedSolver solverFor(const ProductModel& product, const Plan& plan, const Pl
     }
 }
 
-/// The request's policies, given the product and its objectives.
-void solveRequest(Plan& plan, const WeightedSolver& solver, const PlanRequest& request) {
+/// The request's policies, given the product and its objectives, counted in `memory` (the solver's) first; the
+/// front counts its own.
+void solveRequest(Plan& plan, const WeightedSolver& solver, const PlanRequest& request,
+                  const base::MemoryLedger& memory) {
+    solver.countResults(request.weights.size() + request.randomCount);
     auto t = std::chrono::steady_clock::now();
     plan.weighted = solver.solveMany(request.weights);
     plan.timings.weighted = secondsSince(t);
@@ -63,6 +67,7 @@ void solveRequest(Plan& plan, const WeightedSolver& solver, const PlanRequest& r
     if (request.front || !request.targets.empty()) plan.front = computeFront(solver, request.frontOptions);
     for (const auto& target : request.targets) plan.mixtures.push_back(mixtureFor(*plan.front, target));
     plan.timings.front = secondsSince(t);
+    plan.memory.peak = memory.peak();
 }
 
 }  // namespace
@@ -79,9 +84,15 @@ Plan makePlan(const LabeledMdp& mdp, const Pdfa& pdfa, const PlanRequest& reques
     t = std::chrono::steady_clock::now();
     SolverOptions options = request.solverOptions;  // states named "(s, q)" in the Assumption 1 error
     if (!options.stateName) options.stateName = [&](StateId x) { return productStateName(plan.product, mdp, pdfa, x); };
+    plan.memory.mdp = mdp.bytes();
+    plan.memory.product = Product::kBytesPerState * m.numStates() + Product::kBytesPerRow * m.numRows() +
+                          Product::kBytesPerTransition * m.numTransitions();
+    base::MemoryLedger memory(request.productOptions.maxBytes, request.productOptions.source,
+                              plan.memory.mdp + plan.memory.product);
+    options.memory = &memory;
     const WeightedSolver solver = solverFor(plan.product, plan, request, options);
     plan.timings.setup = secondsSince(t);
-    solveRequest(plan, solver, request);
+    solveRequest(plan, solver, request, memory);
     return plan;
 }
 
@@ -95,9 +106,15 @@ Plan makePlan(const MdpRows& mdp, const Pdfa& pdfa, const PlanRequest& request, 
     const MdpSize size = mdp.storedSize().value_or(space.reachableMdp());
     plan.sizes = {size.states, size.transitions, space.numStates(), space.numRows(), space.numTransitions()};
     t = std::chrono::steady_clock::now();
-    const WeightedSolver solver = solverFor(space, plan, request, request.solverOptions);
+    plan.memory.mdp = mdp.bytes();
+    plan.memory.product = space.bytes();
+    base::MemoryLedger memory(request.productOptions.maxBytes, request.productOptions.source,
+                              plan.memory.mdp + plan.memory.product);
+    SolverOptions options = request.solverOptions;
+    options.memory = &memory;
+    const WeightedSolver solver = solverFor(space, plan, request, options);
     plan.timings.setup = secondsSince(t);
-    solveRequest(plan, solver, request);
+    solveRequest(plan, solver, request, memory);
     return plan;
 }
 

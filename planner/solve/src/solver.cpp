@@ -160,17 +160,49 @@ base::ModelError improperError(const SparseModel& m, const SolverOptions& option
     return base::ModelError(message);
 }
 
+/// The topological order of a stored product, counted in `memory` (when given) before it is computed: the order
+/// and the in-degrees beside it, which are freed after.
+std::optional<std::vector<StateId>> countedOrder(const SparseModel& m, base::MemoryLedger* memory) {
+    const std::uint64_t order = std::uint64_t{m.numStates()} * sizeof(StateId), work = m.numStates() * 4ull;
+    if (memory) memory->allocate("the topological order of " + std::to_string(m.numStates()) + " states", order + work);
+    std::optional<std::vector<StateId>> out = topologicalOrder(m);
+    if (memory) memory->release(work + (out ? 0 : order));
+    return out;
+}
+
 }  // namespace
 
 WeightedSolver::WeightedSolver(const Product& product, const Objectives& objectives, SolverOptions options)
-    : product_(&product), objectives_(objectives), options_(options), order_(topologicalOrder(product.model)) {
-    if (!order_ && !improperStates(product.model).empty()) throw improperError(product.model, options_);
-    if (!order_) reachable_ = reachableClasses(product);
+    : product_(&product),
+      objectives_(objectives),
+      options_(options),
+      order_(countedOrder(product.model, options.memory)) {
+    if (!order_) {
+        const SparseModel& m = product.model;
+        const std::uint64_t n = m.numStates(), rows = m.numRows(), entries = m.numTransitions();
+        // improperStates: flags, counts, predecessor lists (grown by push_back, with their heap blocks' headers),
+        // row owners and a queue.
+        const std::uint64_t improper =
+            n * (2 + 4 + sizeof(std::vector<RowId>) + 32 + 4) + rows * (1 + 4) + 2 * entries * sizeof(RowId);
+        // reachableClasses: the reversed graph, the masks and a queue grown by push_back.
+        const std::uint64_t reachable =
+            (n + 1) * 4 + entries * sizeof(StateId) + n * 4 + n * sizeof(ClassMask) + 3 * n * sizeof(StateId);
+        if (options_.memory)
+            options_.memory->allocate("the end-component check of " + std::to_string(n) + " product states", improper);
+        const bool proper = improperStates(m).empty();
+        if (options_.memory) options_.memory->release(improper);
+        if (!proper) throw improperError(m, options_);
+        if (options_.memory)
+            options_.memory->allocate("the reachable classes of " + std::to_string(n) + " product states", reachable);
+        reachable_ = reachableClasses(product);
+        if (options_.memory) options_.memory->release(reachable - n * sizeof(ClassMask));
+    }
     ClassMask present = 0;
     for (StateId x = 0; x < product.model.numStates(); ++x)
         if (product.isGoal(x)) present |= ClassMask{1} << product.goalClass[x];
     setStructurallyConstant(present);
     if (order_) core_ = std::make_unique<const detail::SweepCore>(buildCore(options_.dominanceReduction));
+    countSweeps();
 }
 
 WeightedSolver::WeightedSolver(const ProductSpace& space, const Objectives& objectives, SolverOptions options)
@@ -181,6 +213,38 @@ WeightedSolver::WeightedSolver(const ProductSpace& space, const Objectives& obje
         if (space.isGoal(x)) present |= ClassMask{1} << space.goalClass(x);
     setStructurallyConstant(present);
     core_ = std::make_unique<const detail::SweepCore>(buildCore(options_.dominanceReduction));
+    countSweeps();
+}
+
+void WeightedSolver::countSweeps() const {
+    if (!options_.memory) return;
+    const std::uint64_t threads = std::max<std::size_t>(1, options_.threads);
+    std::uint64_t perThread = 0;
+    if (core_) {  // one lane sweep: K values and choices per core state (twice: the sweep's and the result's), a
+                  // lane mask per core row
+        perThread = core_->size() * detail::kMaxLanes * (sizeof(double) + 2 * sizeof(std::uint32_t)) +
+                    core_->numRows() * sizeof(detail::LaneMask);
+    } else {  // interval iteration: bounds, values and a choice per state, two flags per row
+        const SparseModel& m = product_->model;
+        perThread = std::uint64_t{m.numStates()} * (3 * sizeof(double) + sizeof(RowId)) + 2 * m.numRows();
+    }
+    options_.memory->allocate("the sweeps' buffers on " + std::to_string(threads) + " threads", threads * perThread);
+}
+
+void WeightedSolver::countResults(std::size_t count) const {
+    if (!options_.memory || count == 0) return;
+    const std::uint64_t slots = core_ ? core_->size() : product_->model.numStates();
+    // The policy's own choices, the result (twice: vectors of results grow) and its vectors (weights, value,
+    // outcomes) with their heap blocks.
+    const std::uint64_t each = slots * sizeof(RowId) + 2 * sizeof(WeightedResult) +
+                               (2 * objectives_.size() + numClasses()) * sizeof(double) + 4 * 32;
+    options_.memory->allocate("the policies of " + std::to_string(count) + " results", count * each);
+}
+
+std::uint64_t WeightedSolver::setupBytes() const {
+    std::uint64_t out = core_ ? core_->bytes() : 0;
+    if (order_) out += order_->capacity() * sizeof(StateId);
+    return out + reachable_.capacity() * sizeof(ClassMask);
 }
 
 void WeightedSolver::setStructurallyConstant(ClassMask present) {
@@ -189,8 +253,10 @@ void WeightedSolver::setStructurallyConstant(ClassMask present) {
 }
 
 detail::SweepCore WeightedSolver::buildCore(bool reduce) const {
-    if (space_) return detail::buildSweepCore(*space_, objectives_, reduce, options_.tieTolerance, options_.threads);
-    return detail::buildSweepCore(*product_, objectives_, *order_, reduce, options_.tieTolerance);
+    if (space_)
+        return detail::buildSweepCore(*space_, objectives_, reduce, options_.tieTolerance, options_.threads,
+                                      options_.memory);
+    return detail::buildSweepCore(*product_, objectives_, *order_, reduce, options_.tieTolerance, options_.memory);
 }
 
 WeightedSolver::~WeightedSolver() = default;
@@ -241,6 +307,11 @@ std::vector<ObjectiveRange> WeightedSolver::acyclicRanges() const {
     // lo[x * d + i], hi[x * d + i]: the least and greatest P(reach Z_i) from x, successors first.
     const std::size_t d = objectives_.size();
     const StateId n = product_ ? product_->model.numStates() : space_->numStates();
+    const std::uint64_t bytes = 2ull * n * d * sizeof(double);
+    if (options_.memory)
+        options_.memory->allocate("the objective ranges' bounds (" + std::to_string(d) + " objectives) of " +
+                                      std::to_string(n) + " product states",
+                                  bytes);
     std::vector<double> lo(std::size_t(n) * d), hi(lo.size());
     auto settle = [&](StateId x, std::uint32_t c) {  // all of x's mass ends in class c
         for (std::size_t i = 0; i < d; ++i) lo[x * d + i] = hi[x * d + i] = double((objectives_.classes[i] >> c) & 1u);
@@ -299,6 +370,7 @@ std::vector<ObjectiveRange> WeightedSolver::acyclicRanges() const {
     }
     std::vector<ObjectiveRange> out(d);
     for (std::size_t i = 0; i < d; ++i) out[i] = {lo[std::size_t(x0) * d + i], hi[std::size_t(x0) * d + i]};
+    if (options_.memory) options_.memory->release(bytes);
     return out;
 }
 
@@ -361,6 +433,11 @@ void WeightedSolver::solveEach(const std::vector<std::vector<double>>& weights, 
     }
     for (const auto& w : weights) POPLAR_ASSERT(w.size() == objectives_.size(), "one weight per objective");
     const std::size_t count = weights.size();
+    // Every batch's choices are kept until the results are taken, and a lane mask per core row for its ties.
+    const std::uint64_t sweptBytes =
+        count * core_->size() * sizeof(std::uint32_t) + numChunks(count) * (core_->numRows() + sizeof(Swept) + 256);
+    if (options_.memory)
+        options_.memory->allocate("the sweeps' choices for " + std::to_string(count) + " weight vectors", sweptBytes);
     std::vector<Swept> swept(numChunks(count));
     forEachChunk(count, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
         swept[chunk] = sweep(weights, begin, end);
@@ -388,6 +465,7 @@ void WeightedSolver::solveEach(const std::vector<std::vector<double>>& weights, 
         res.scalarValue = res.lower = res.upper = rootValue(k);
         take(k, std::move(res));
     }
+    if (options_.memory) options_.memory->release(sweptBytes);
 }
 
 void WeightedSolver::completeWave(std::vector<Swept>& swept, const std::vector<std::vector<double>>& weights,

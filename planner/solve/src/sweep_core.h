@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "poplar/base/memory_ledger.h"
 #include "poplar/product/product.h"
 #include "poplar/product/product_space.h"
 #include "poplar/solve/policy.h"
@@ -60,20 +61,24 @@ struct SweepCore {
     std::vector<double> rootOutcomes;             // the class distribution at x0 when it is fixed
 
     std::size_t size() const { return choices->states.size(); }
+    /// The bytes of its arrays (their capacities; rootOutcomes, nc doubles, aside).
+    std::uint64_t bytes() const;
     std::size_t numRows() const { return productRow.size(); }
 };
 
 /// Builds the core of the acyclic product in topological `order`. With `reduce` false only goal states are
 /// fixed (the core then serves any weights, negative ones too); with it true the dominance reduction runs,
-/// valid for nonnegative weights only.
+/// valid for nonnegative weights only. Every array is counted in `memory` (when given) before it is allocated
+/// (a LimitError when the budget would be exceeded); once built, it holds the core's bytes().
 SweepCore buildSweepCore(const Product& product, const Objectives& objectives, const std::vector<StateId>& order,
-                         bool reduce, double tol);
+                         bool reduce, double tol, base::MemoryLedger* memory = nullptr);
 
 /// The same for an implicit product, level by level from the goal states up on up to `threads` threads (the core
 /// does not depend on them). With the reduction, states whose PDFA state reaches a single class are fixed in it
 /// without reading their rows.
+/// `memory` as above; it also holds the buffers of the last level's chunks, freed on return (released then).
 SweepCore buildSweepCore(const ProductSpace& space, const Objectives& objectives, bool reduce, double tol,
-                         std::size_t threads);
+                         std::size_t threads, base::MemoryLedger* memory = nullptr);
 
 /// The product policy of a core choice (a core row per core state) on a product with the row groups
 /// `groupStart`: fixed states take their dominating row.

@@ -43,6 +43,16 @@ struct ModelSizes {
     std::uint64_t productTransitions = 0;
 };
 
+/// The bytes a plan's arrays held, counted against request.productOptions.maxBytes (--max-memory) in one
+/// base::MemoryLedger: the MDP and the product (stored: its arrays; implicit: the space's), held when the solver
+/// starts, then the solver's set-up (per-state records, sweep core, topological order), the policies and the
+/// objective ranges, each counted before it is allocated.
+struct PlanMemory {
+    std::uint64_t mdp = 0;      ///< the MDP's arrays (MdpRows::bytes, LabeledMdp::bytes)
+    std::uint64_t product = 0;  ///< the product's arrays
+    std::uint64_t peak = 0;     ///< the most counted at once, the MDP and the product included
+};
+
 /// Everything a plan computed; owns its product so policies stay meaningful.
 struct Plan {
     Product product;                    ///< the stored product (makePlan on a LabeledMdp), else empty
@@ -54,6 +64,7 @@ struct Plan {
     std::vector<Mixture> mixtures;  ///< one per target: vertex policies to mix
     PlanTimings timings;
     ModelSizes sizes;
+    PlanMemory memory;
 };
 
 /// Runs the request on the stored product. `mdpSeconds` is the time the caller spent building the MDP (reported).

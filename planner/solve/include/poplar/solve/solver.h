@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "poplar/base/memory_ledger.h"
 #include "poplar/product/product.h"
 #include "poplar/product/product_space.h"
 #include "poplar/solve/policy.h"
@@ -38,6 +39,10 @@ struct SolverOptions {
     /// Ends the Assumption 1 error: how the model's source can avoid the end component (e.g. the garden's
     /// GardenMdp::assumptionHint); "" for none.
     std::string assumptionHint{};
+    /// Counts the solver's arrays before they are allocated (the sweep core, the topological order, the sweeps'
+    /// buffers, the objective ranges' values), a LimitError when its budget would be exceeded; null: not counted.
+    /// It must outlive the solver.
+    base::MemoryLedger* memory = nullptr;
 };
 
 /// The part of an acyclic product that a sweep for nonnegative weights visits.
@@ -106,6 +111,13 @@ class WeightedSolver {
     const std::vector<bool>& structurallyConstant() const { return structurallyConstant_; }
     /// What an acyclic sweep for nonnegative weights visits (all zero on cyclic products).
     SweepSize sweepSize() const;
+    /// The bytes its set-up's arrays hold (their capacities): the sweep core, the topological order, the
+    /// reachable classes. With options.memory, these are counted there once it is built, and the sweeps' buffers
+    /// beside them.
+    std::uint64_t setupBytes() const;
+    /// Counts `count` complete results (policy, value vector, outcomes) in options.memory (when given) before they
+    /// are made: a LimitError when the budget would be exceeded. For callers that keep them (plans, fronts).
+    void countResults(std::size_t count) const;
     const Objectives& objectives() const { return objectives_; }
 
   private:
@@ -115,6 +127,8 @@ class WeightedSolver {
     std::vector<ObjectiveRange> acyclicRanges() const;
     void setStructurallyConstant(ClassMask presentClasses);
     bool needsTiePass(const std::vector<double>& weights) const;
+    /// Counts the sweeps' buffers in options_.memory (when given): one sweep per thread at a time.
+    void countSweeps() const;
     /// The core a sweep of weights[begin, end) may use: the reduced one when all are nonnegative.
     const detail::SweepCore& coreFor(const std::vector<std::vector<double>>& weights, std::size_t begin,
                                      std::size_t end) const;
