@@ -118,6 +118,12 @@ bad "garden.yaml:5: garden: the garden MDP would have 10460 states" validate "$g
 bad "--max-memory: Value 0 not in range" plan "$garden" --max-memory 0 "$out"
 big=$(variant big 's/^  width: 5/  width: 64/; s/^  height: 4/  height: 64/; s/battery: 12/battery: 44/; s/^  region: .*/  region: [[2, 0], [3, 0], [2, 1], [3, 1]]/')
 bad "big.yaml:5: garden: indexing the garden's 7372800 abstract states needs up to" plan "$big" --max-memory 10 "$out"
+# The solver's arrays, counted beside the MDP and the product before they are allocated, on both paths: under a
+# limit that the stochastic garden's MDP and product fit (implicit: under 1 MiB; stored: 42 MiB) but not the
+# solver's set-up, exit 2 naming what the solver would allocate, and no output.
+stochastic="$src/scenarios/garden-stochastic.yaml"
+bad "garden-stochastic.yaml:6: garden: the solver's" plan "$stochastic" --max-memory 4 "$out"
+bad "garden-stochastic.yaml:6: garden: the solver's" plan "$stochastic" --product stored --max-memory 60 "$out"
 if [ "$sanitized" != sanitized ]; then
     real_poplar=$poplar
     poplar="$inputs/limited-poplar"
@@ -332,6 +338,19 @@ cases=$((cases + 1))
     fail "verbose plan failed"
 grep -q "product memory estimate: at most 62760 states, .* (of which the (s, q) index of 62760 pairs: 0.2 MiB)" \
     "$work/verbose" || fail "no memory estimate in verbose mode: $(grep -i estimate "$work/verbose")"
+# Verbose plan: the ledger's peak (the MDP, the product and the solver's arrays, printed to 0.1 MiB); a
+# --max-memory one MiB below it is refused, one MiB above it runs.
+cases=$((cases + 1))
+(cd "$work" && "$poplar" -v -q plan "$stochastic" --weights 1,1,1,1 --out "$work/peak" >"$work/peak.txt" 2>&1) ||
+    fail "verbose plan of $stochastic failed"
+peak=$(sed -n 's/^memory estimate: at most \([0-9]*\)\.[0-9] MiB at once.*/\1/p' "$work/peak.txt")
+if [ -z "$peak" ]; then
+    fail "no memory peak in verbose mode: $(grep -i memory "$work/peak.txt")"
+else
+    bad "the limit of $((peak - 1)).0 MiB (--max-memory" plan "$stochastic" --weights 1,1,1,1 \
+        --max-memory $((peak - 1)) "$out"
+    run 0 "" plan "$stochastic" --weights 1,1,1,1 --max-memory $((peak + 1)) --out "$work/peak-run"
+fi
 
 echo "$cases cases, $failures failures"
 [ "$failures" -eq 0 ]

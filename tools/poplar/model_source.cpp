@@ -20,8 +20,8 @@ void addModelOptions(CLI::App& cmd, ModelOptions& options) {
                    "Preferences: a PDFA (YAML) or a specification (.prefs.yaml, .prefltlf); with --tra, or to "
                    "override a scenario's");
     cmd.add_option("--max-memory", options.maxMemoryMiB,
-                   "Refuse an MDP or product index estimated above this many MiB (default: the machine's memory, "
-                   "or ulimit -v when smaller)")
+                   "Refuse a model whose MDP, product and solver arrays, each counted before it is allocated, "
+                   "would take more than this many MiB (default: the machine's memory, or ulimit -v when smaller)")
         ->check(CLI::PositiveNumber);
     addPrefOptions(cmd, options.prefs);
 }

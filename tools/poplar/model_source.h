@@ -42,7 +42,7 @@ struct LoadedModel {
     std::unique_ptr<planner::LabeledMdp> imported;
     std::unique_ptr<planner::Pdfa> pdfa;
     double mdpSeconds = 0;
-    std::uint64_t memoryBudget = UINT64_MAX;  ///< bytes the MDP and the product's index may take
+    std::uint64_t memoryBudget = UINT64_MAX;  ///< bytes the MDP, the product and the solver's arrays may take
     std::string traFile;                      ///< the .tra file of an imported model
 
     /// The stored MDP (not available when the garden's rows are generated).

@@ -13,6 +13,7 @@
 #include "policy_file.h"
 #include "poplar/base/atomic_file.h"
 #include "poplar/base/errors.h"
+#include "poplar/base/memory_budget.h"
 #include "poplar/io/policy_io.h"
 #include "poplar/model/mdp_rows.h"
 #include "product_estimate.h"
@@ -109,6 +110,12 @@ void run(const PlanCommandOptions& o, const GlobalOptions& global) {
     std::printf("solve: set-up in %.3f s, %zu weighted in %.3f s, %zu random in %.3f s, front in %.3f s\n",
                 plan.timings.setup, plan.weighted.size(), plan.timings.weighted, plan.random.size(),
                 plan.timings.random, plan.timings.front);
+    if (global.verbose)
+        std::printf(
+            "memory estimate: at most %s at once (the MDP %s, the product %s, then the solver's arrays), "
+            "counted before allocation against the limit of %s\n",
+            base::formatMiB(plan.memory.peak).c_str(), base::formatMiB(plan.memory.mdp).c_str(),
+            base::formatMiB(plan.memory.product).c_str(), base::formatMiB(model.memoryBudget).c_str());
     printPolicies(plan, o.table);
 
     prepareOutputDir(dir);
