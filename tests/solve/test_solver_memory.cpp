@@ -2,7 +2,8 @@
 // the real heap peak while the solver is set up and (acyclic: one pass) its objective ranges computed, measured by
 // counting every allocation of this test executable, stays within what the ledger counted; the ledger keeps at
 // least the arrays the solver holds; a budget one byte below the counted peak is a LimitError, the peak itself is
-// enough.
+// enough. Under AddressSanitizer, which owns operator new and delete, the heap is not counted (a replacement here
+// mismatches its allocator): the sanitizer build checks the ledger alone, the Release build the heap as well.
 #include <malloc.h>
 
 #include <atomic>
@@ -25,8 +26,15 @@ using namespace poplar::planner;
 
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCountsHeap = false;
+#else
+constexpr bool kCountsHeap = true;
+#endif
+
 std::atomic<std::uint64_t> heapLive{0}, heapPeak{0};
 
+#if !defined(__SANITIZE_ADDRESS__)
 void* counted(std::size_t n) {
     void* p = std::malloc(n ? n : 1);
     if (!p) throw std::bad_alloc();
@@ -41,6 +49,7 @@ void uncounted(void* p) noexcept {
     heapLive -= malloc_usable_size(p);
     std::free(p);
 }
+#endif
 
 /// Small blocks the ledger leaves out: the visitors' scratch rows, messages, std::function state, the heap's
 /// rounding of every block.
@@ -76,19 +85,21 @@ template <class ProductModel>
 void checkCounting(const ProductModel& product, const Objectives& objectives, std::size_t threads) {
     std::uint64_t counted = 0;
     const std::uint64_t real = heapPeakOf([&] { counted = setUp(product, objectives, UINT64_MAX, threads); });
-    CHECK(real <= counted + kSlack);
+    if (kCountsHeap) CHECK(real <= counted + kSlack);
     CHECK_THROWS_AS(setUp(product, objectives, counted - 1, threads), base::LimitError);
     CHECK(setUp(product, objectives, counted, threads) == counted);
 }
 
 }  // namespace
 
+#if !defined(__SANITIZE_ADDRESS__)
 void* operator new(std::size_t n) { return counted(n); }
 void* operator new[](std::size_t n) { return counted(n); }
 void operator delete(void* p) noexcept { uncounted(p); }
 void operator delete[](void* p) noexcept { uncounted(p); }
 void operator delete(void* p, std::size_t) noexcept { uncounted(p); }
 void operator delete[](void* p, std::size_t) noexcept { uncounted(p); }
+#endif
 
 TEST_CASE("solver memory: the stored product's set-up is counted before it is allocated", "[memory]") {
     for (std::uint64_t seed = 0; seed < 12; ++seed) {
