@@ -1,8 +1,5 @@
 #include "poplar/garden/garden_rows.h"
 
-#include <algorithm>
-#include <ranges>
-
 #include "garden_space.h"
 
 namespace poplar::sim {
@@ -20,13 +17,18 @@ planner::Levels gardenLevels(const detail::GardenSpace& space) {
     levels.order.reserve(space.numStates() + 1);
     levels.order.push_back(space.terminal());
     levels.start.push_back(1);
-    const auto ids = std::views::iota(StateId{0}, space.numStates());
     StateId end = space.numStates();
     while (end > 0) {
-        // The batteries fall with the id: the level's first state by bisection.
+        // The batteries fall with the id: the level's first state by bisection in [0, end - 1].
         const int battery = space.battery(end - 1);
-        const StateId begin = *std::ranges::partition_point(ids.begin(), ids.begin() + end,
-                                                            [&](StateId s) { return space.battery(s) > battery; });
+        StateId begin = 0, last = end - 1;
+        while (begin < last) {
+            const StateId mid = begin + (last - begin) / 2;
+            if (space.battery(mid) > battery)
+                begin = mid + 1;
+            else
+                last = mid;
+        }
         for (StateId s = begin; s < end; ++s) levels.order.push_back(s);
         levels.start.push_back(levels.order.size());
         end = begin;
