@@ -83,7 +83,7 @@ TEST_CASE("Regression: a scenario marked slow runs only when asked, and a skippe
 
     // Run, the slow copy passes the tiny garden's hand-solved checks; the mark changes nothing else.
     const RegressionCase c = loadRegressionCase(slow, kGardenFormat);
-    CHECK(c.expectations.slow);
+    CHECK(c.expectations.slow.text == "true");
     const ScenarioReport ran = compare(c, observe(c));
     CHECK(ran.checks.size() == 10);
     CHECK(ran.failures() == 0);

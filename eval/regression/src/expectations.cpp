@@ -341,10 +341,7 @@ std::optional<Expectations> parseExpectations(const std::string& yamlText, const
     e.file = sourceName;
     e.line = found->key.Mark().line + 1;
     e.order = order;
-    if (const std::optional<Written> slow = readSlow(p, f)) {
-        e.slow = slow->text == "true";
-        e.slowWritten = *slow;
-    }
+    if (const std::optional<Written> slow = readSlow(p, f)) e.slow = *slow;
     if (const YAML::Node m = f.get("model")) e.sizes = readModel(p, m);
     if (const YAML::Node ps = f.get("policies")) {
         p.expectNonEmptyList(ps, "expect.policies", "policies");

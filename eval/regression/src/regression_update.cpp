@@ -97,7 +97,7 @@ ExpectationsUpdate updateExpectations(const RegressionCase& c, const Observed& o
 
 std::string renderExpectSection(const Expectations& e) {
     std::string out = "expect:\n";
-    if (!e.slowWritten.text.empty()) out += "  slow: " + e.slowWritten.text + "\n";
+    if (!e.slow.text.empty()) out += "  slow: " + e.slow.text + "\n";
     if (!e.sizes.empty()) {
         out += "  model:\n";
         for (const SizeExpectation& s : e.sizes)

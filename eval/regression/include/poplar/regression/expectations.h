@@ -133,10 +133,9 @@ inline constexpr std::uint64_t kMaxValidationRollouts = 100'000'000;
 
 /// A parsed `expect:` section.
 struct Expectations {
-    std::string file;     ///< the scenario file
-    int line = 0;         ///< line of `expect:`
-    bool slow = false;    ///< `slow: true`: left out of a run unless asked (markedSlow)
-    Written slowWritten;  ///< how `slow` was written (no text: not written)
+    std::string file;  ///< the scenario file
+    int line = 0;      ///< line of `expect:`
+    Written slow;      ///< the `slow` mark as written (no text: not written; "true": left out unless asked, markedSlow)
     planner::StochasticOrder order = planner::StochasticOrder::weak;  ///< of the entries that name none
     std::vector<SizeExpectation> sizes;
     std::vector<PolicyExpectation> policies;
